@@ -1,0 +1,11 @@
+# Writes OUTPUT: a C++ file defining automode::embedded_task_files(), one entry per file of INPUTS.
+set(body "#include \"tasks/embedded_task_files.h\"\nnamespace automode {\nstd::span<const EmbeddedFile> embedded_task_files() {\n  static const EmbeddedFile files[] = {\n")
+list(SORT INPUTS)
+foreach(f IN LISTS INPUTS)
+  file(READ ${f} content)
+  get_filename_component(name ${f} NAME)
+  string(APPEND body "    {\"${name}\", R\"automode_embed(${content})automode_embed\"},\n")
+endforeach()
+string(APPEND body "  };\n  return files;\n}\n}  // namespace automode\n")
+file(WRITE ${OUTPUT}.tmp "${body}")
+file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)

@@ -1,0 +1,3 @@
+file(GLOB_RECURSE CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(automode ${CLI_SOURCES})
+target_link_libraries(automode PRIVATE automode_simulation CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::GRAPHVIZ)

@@ -1,0 +1,40 @@
+#pragma once
+/// The objective-measure interface (tasks.md §8): a read-only definition parsed from a task file
+/// starts one mutable measure per run, which is fed the poses of every tick, so the same code
+/// scores a simulated run and an imported tracking log.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/geometry/pose.h"
+
+namespace automode {
+
+enum class Direction { Max, Min };
+
+/// F and the flags a measure raised (e.g. "major_failure", "no_allowed_robot").
+struct ObjectiveResult {
+  double value = 0;
+  std::vector<std::string> flags;
+};
+
+/// Per-run state of a measure.
+class ObjectiveMeasure {
+ public:
+  virtual ~ObjectiveMeasure() = default;
+  /// poses of all robots (index = robot id − 1) at tick t = 1..T, after the physics of that tick
+  virtual void observe(int tick, std::span<const Pose> poses) = 0;
+  /// F after the last observed tick (T)
+  virtual ObjectiveResult finish() = 0;
+};
+
+/// A measure with its parameters, shared read-only by all runs of a task.
+class ObjectiveDefinition {
+ public:
+  virtual ~ObjectiveDefinition() = default;
+  virtual std::unique_ptr<ObjectiveMeasure> start(int robot_count, int total_ticks) const = 0;
+  virtual std::string measure_name() const = 0;
+};
+
+}  // namespace automode
