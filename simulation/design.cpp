@@ -1,0 +1,20 @@
+#include "simulation/design.h"
+
+namespace automode {
+
+Design Design::from_fsm(const Pfsm& fsm) {
+  Design d;
+  d.kind = Kind::Fsm;
+  d.fsm = fsm;
+  d.compiled = CompiledPfsm::compile(fsm);
+  return d;
+}
+
+Design Design::from_weights(const EvoWeights& weights) {
+  Design d;
+  d.kind = Kind::Network;
+  d.weights = weights;
+  return d;
+}
+
+}  // namespace automode

@@ -1,0 +1,60 @@
+#include "simulation/evaluation.h"
+
+#include <chrono>
+#include <mutex>
+#include <thread>
+
+namespace automode {
+
+Expected<EvaluationResult> evaluate_run(const World& world, const Design& design, uint64_t seed,
+                                        const SimulationOptions& options, const TickCallback& on_tick) {
+  const auto start = std::chrono::steady_clock::now();
+  auto sim = Simulation::create(world, design, seed, options);
+  if (!sim) return Error{"seed " + std::to_string(seed) + ": " + sim.error().message};
+  Simulation& s = **sim;
+  while (s.tick() < s.total_ticks()) {
+    s.step();
+    if (on_tick) on_tick(s);
+  }
+  ObjectiveResult objective = s.finish_objective();
+  EvaluationResult r;
+  r.seed = seed;
+  r.score = objective.value;
+  r.flags = std::move(objective.flags);
+  r.penetration = s.penetration();
+  r.state_hash = s.state_hash();
+  r.ticks = s.tick();
+  r.box2d_steps = s.box2d_steps();
+  r.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+std::vector<Expected<EvaluationResult>> evaluate_seeds(const World& world, const Design& design,
+                                                       const std::vector<uint64_t>& seeds, int jobs,
+                                                       const SimulationOptions& options,
+                                                       const std::function<void(int)>& on_done) {
+  std::vector<Expected<EvaluationResult>> results(seeds.size(), Error{"not run"});
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex report;
+  auto worker = [&] {
+    for (size_t k = next++; k < seeds.size(); k = next++) {
+      results[k] = evaluate_run(world, design, seeds[k], options);
+      const int count = ++done;
+      if (on_done) {
+        std::lock_guard<std::mutex> lock(report);
+        on_done(count);
+      }
+    }
+  };
+  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(seeds.size())));
+  std::vector<std::thread> threads;
+  for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  return results;
+}
+
+int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+}  // namespace automode

@@ -1,0 +1,289 @@
+#include "simulation/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "simulation/epuck_geometry.h"
+#include "simulation/placement.h"
+#include "simulation/sensor_models.h"
+
+namespace automode {
+
+namespace {
+constexpr double kR = epuck::kRadius;
+// pairs closer than this may touch within the next tick (two robots at 0.16 m/s, noise margin)
+constexpr double kContactReach = 2 * kR + 2 * 0.16 * 1.3 * 0.1;
+constexpr double kCloseReach = epuck::kProxReach + kR;
+
+Vec2 position(const Pose& p) { return {p.x, p.y}; }
+
+double clip01(double v) { return std::clamp(v, 0.0, 1.0); }
+
+// distance from c to the segment a–b
+double point_segment_distance(Vec2 c, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = length_squared(ab);
+  double t = l2 > 0 ? dot(c - a, ab) / l2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return length(c - (a + ab * t));
+}
+
+uint64_t mix(uint64_t h, uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h;
+}
+uint64_t bits(double d) {
+  uint64_t u;
+  std::memcpy(&u, &d, sizeof u);
+  return u;
+}
+}  // namespace
+
+RobotStreams::RobotStreams(uint64_t seed, uint64_t i)
+    : wheels(seed, StreamKind::Wheels, i),
+      prox(seed, StreamKind::Prox, i),
+      light(seed, StreamKind::Light, i),
+      ground(seed, StreamKind::Ground, i),
+      rab_loss(seed, StreamKind::RabLoss, i),
+      rab_noise(seed, StreamKind::RabNoise, i),
+      control(seed, StreamKind::Control, i),
+      evo_ground(seed, StreamKind::EvoGround, i) {}
+
+Expected<std::unique_ptr<Simulation>> Simulation::create(const World& world, const Design& design, uint64_t seed,
+                                                         const SimulationOptions& options) {
+  RandomStream placement(seed, StreamKind::Placement, 0);
+  auto poses = place_robots(world.geometry, world.task.robot_count, placement);
+  if (!poses) return poses.error();
+  return std::unique_ptr<Simulation>(new Simulation(world, design, seed, options, std::move(*poses)));
+}
+
+Simulation::Simulation(const World& world, const Design& design, uint64_t seed, const SimulationOptions& options,
+                       std::vector<Pose> poses)
+    : world_(world),
+      design_(design),
+      options_(options),
+      seed_(seed),
+      n_(static_cast<int>(poses.size())),
+      total_ticks_(world.task.ticks()),
+      dt_(world.task.tick_s),
+      poses_(std::move(poses)) {
+  states_.assign(n_, 0);
+  streams_.reserve(n_);
+  for (int i = 0; i < n_; ++i) streams_.emplace_back(seed, static_cast<uint64_t>(i + 1));
+  rm_.resize(n_);
+  for (int i = 0; i < n_; ++i) rm_[i].reset(static_cast<uint8_t>(i + 1));
+  executors_.resize(n_);
+  if (design.kind == Design::Kind::Fsm)
+    for (auto& e : executors_) e.reset(&design.compiled);
+  commands_.assign(n_, {});
+  readings_.assign(n_, {});
+  packets_.resize(n_);
+  close_.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    packets_[i].reserve(n_);
+    close_[i].reserve(n_);
+  }
+  contact_pairs_.reserve(static_cast<size_t>(n_) * (n_ - 1) / 2);
+  velocity_.assign(n_, {});
+  omega_.assign(n_, 0);
+  physics_ = std::make_unique<PhysicsWorld>(world.geometry, poses_, options.velocity_iterations,
+                                            options.position_iterations);
+  measure_ = world.task.objective.definition->start(n_, total_ticks_);
+  penetration_.reset(total_ticks_);
+  // tick 1 commands are zero, so its act phase needs no contact pairs
+}
+
+bool Simulation::step() {
+  if (tick_ >= total_ticks_) return false;
+  ++tick_;
+  act_and_move();
+  media();
+  sense_and_control();
+  observe();
+  return tick_ < total_ticks_;
+}
+
+void Simulation::act_and_move() {
+  for (int i = 0; i < n_; ++i) {
+    RandomStream& rng = streams_[i].wheels;
+    double l = std::clamp(commands_[i].left, -kMaxWheelSpeed, kMaxWheelSpeed);
+    double r = std::clamp(commands_[i].right, -kMaxWheelSpeed, kMaxWheelSpeed);
+    const double nl = rng.normal(), nr = rng.normal();  // drawn every tick, so streams stay aligned
+    l *= 1 + options_.wheel_noise_sd * nl;
+    r *= 1 + options_.wheel_noise_sd * nr;
+    const double v = (l + r) / 2;
+    omega_[i] = (r - l) / epuck::kWheelDistance;
+    velocity_[i] = unit(poses_[i].theta) * v;
+  }
+  const StaticGeometry& g = world_.geometry;
+  clamp_velocities(g, poses_, velocity_, contact_pairs_, dt_, options_.clamp_passes);
+  if (predicted_overlap(g, poses_, velocity_, contact_pairs_, dt_) > options_.box2d_overlap_threshold) {
+    physics_->step_box2d(poses_, velocity_, omega_, dt_);
+  } else {
+    // no contact to resolve: Box2D would only integrate, x += v·dt, θ += ω·dt
+    for (int i = 0; i < n_; ++i) {
+      poses_[i].x += velocity_[i].x * dt_;
+      poses_[i].y += velocity_[i].y * dt_;
+      poses_[i].theta += omega_[i] * dt_;
+    }
+  }
+  for (Pose& p : poses_) p.theta = wrap_signed(p.theta);
+}
+
+void Simulation::media() {
+  const double range = world_.task.rab.range_m;
+  const double loss = world_.task.rab.loss_probability;
+  const double far = std::max(range, kCloseReach);
+  const bool noisy = options_.rab_range_noise_cm > 0 || options_.rab_bearing_noise_rad > 0;
+  for (int i = 0; i < n_; ++i) {
+    packets_[i].clear();
+    close_[i].clear();
+  }
+  contact_pairs_.clear();
+  tick_max_robot_robot_ = 0;
+  for (int i = 0; i < n_; ++i) {
+    const Vec2 pi = position(poses_[i]);
+    for (int j = i + 1; j < n_; ++j) {
+      const Vec2 pj = position(poses_[j]);
+      const Vec2 delta = pj - pi;
+      const double d2 = length_squared(delta);
+      if (d2 > far * far) continue;
+      const double d = std::sqrt(d2);
+      tick_max_robot_robot_ = std::max(tick_max_robot_robot_, 2 * kR - d);
+      if (d < kContactReach) contact_pairs_.push_back({i, j});
+      if (d < kCloseReach) {
+        close_[i].push_back(j);
+        close_[j].push_back(i);
+      }
+      if (d > range) continue;
+      // one loss draw per in-range (sender, receiver) pair, in sender-id order per receiver
+      const bool to_j = !(streams_[j].rab_loss.uniform() < loss);
+      const bool to_i = !(streams_[i].rab_loss.uniform() < loss);
+      if (!to_i && !to_j) continue;
+      bool blocked = world_.geometry.blocks_horizontal(pi, pj, epuck::kRabHeight);
+      for (int k = 0; k < n_ && !blocked; ++k) {
+        if (k == i || k == j) continue;
+        if (point_segment_distance(position(poses_[k]), pi, pj) < kR) blocked = true;
+      }
+      if (blocked) continue;
+      const double range_cm = 100 * d - 7;
+      const double heading = angle_of(delta);
+      if (to_j) {
+        RabPacket p{static_cast<uint8_t>(i + 1), range_cm, wrap_signed(heading + std::numbers::pi - poses_[j].theta)};
+        if (noisy) {
+          p.range_cm += options_.rab_range_noise_cm * streams_[j].rab_noise.normal();
+          p.bearing = wrap_signed(p.bearing + options_.rab_bearing_noise_rad * streams_[j].rab_noise.normal());
+        }
+        packets_[j].push_back(p);
+      }
+      if (to_i) {
+        RabPacket p{static_cast<uint8_t>(j + 1), range_cm, wrap_signed(heading - poses_[i].theta)};
+        if (noisy) {
+          p.range_cm += options_.rab_range_noise_cm * streams_[i].rab_noise.normal();
+          p.bearing = wrap_signed(p.bearing + options_.rab_bearing_noise_rad * streams_[i].rab_noise.normal());
+        }
+        packets_[i].push_back(p);
+      }
+    }
+  }
+}
+
+void Simulation::sense_proximity(int i) {
+  const Pose& pose = poses_[i];
+  const Vec2 c = position(pose);
+  const double nu = options_.sensor_noise;
+  RandomStream& rng = streams_[i].prox;
+  const bool near_static = world_.geometry.arena().inner_distance(c) < epuck::kProxReach || !world_.task.obstacles.empty();
+  for (int k = 0; k < 8; ++k) {
+    const Vec2 dir = unit(pose.theta + kSensorAngles[k]);
+    const Vec2 origin = c + dir * epuck::kProxRingRadius;
+    double d = epuck::kProxRayLength + 1;
+    for (int j : close_[i]) {
+      const double t = ray_hits_circle(origin, dir, position(poses_[j]), kR);
+      if (t >= 0 && t < d) d = t;
+    }
+    if (near_static) d = std::min(d, world_.geometry.ray_static(origin, dir, epuck::kProxRayLength));
+    const double noise = nu * (2 * rng.uniform() - 1);
+    readings_[i].proximity[k] = clip01(proximity_response(d) + noise);
+  }
+}
+
+void Simulation::sense_light(int i) {
+  const Pose& pose = poses_[i];
+  const Vec2 c = position(pose);
+  std::array<double, 8> values{};
+  for (const LightSource& light : world_.task.lights) {
+    const Vec2 lxy{light.x, light.y};
+    bool blocked = world_.geometry.blocks_light(c, lxy, light.z);
+    if (!blocked && options_.light_occluded_by_robots) {
+      const Vec2 seg = lxy - c;
+      const double seg_len = length(seg);
+      const Vec2 dir = seg_len > 0 ? seg * (1.0 / seg_len) : Vec2{1, 0};
+      for (int k = 0; k < n_ && !blocked; ++k) {
+        if (k == i) continue;
+        const double t = ray_hits_circle(c, dir, position(poses_[k]), kR);
+        // entered within the segment, below the robot's top
+        if (t >= 0 && t <= seg_len && seg_len > 0 && (t / seg_len) * light.z < epuck::kHeight) blocked = true;
+      }
+    }
+    if (blocked) continue;
+    const Vec2 seg = lxy - c;
+    const double distance = std::sqrt(length_squared(seg) + light.z * light.z);
+    const double f = light_factor(distance, light.intensity);
+    if (f > 0) add_light_contribution(values, wrap_signed(angle_of(seg) - pose.theta), f);
+  }
+  const double nu = options_.sensor_noise;
+  RandomStream& rng = streams_[i].light;
+  for (int k = 0; k < 8; ++k) readings_[i].light[k] = clip01(values[k] + nu * (2 * rng.uniform() - 1));
+}
+
+void Simulation::sense_ground(int i) {
+  const Pose& pose = poses_[i];
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double offsets[3] = {epuck::kGroundSensorY, 0.0, -epuck::kGroundSensorY};
+  const double nu = options_.sensor_noise;
+  RandomStream& rng = streams_[i].ground;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 local{epuck::kGroundSensorX, offsets[k]};
+    const Vec2 p = position(pose) + rotate(local, c, s);
+    readings_[i].ground[k] = clip01(world_.geometry.floor_luminance(p) + nu * (2 * rng.uniform() - 1));
+  }
+}
+
+void Simulation::sense_and_control() {
+  for (int i = 0; i < n_; ++i) {
+    sense_proximity(i);
+    sense_light(i);
+    sense_ground(i);
+    readings_[i].packets = packets_[i];
+    rm_[i].update(readings_[i]);
+    if (design_.kind == Design::Kind::Fsm) {
+      commands_[i] = executors_[i].step(rm_[i], streams_[i].control);
+      states_[i] = executors_[i].state();
+    } else {
+      commands_[i] = evostick_outputs(design_.weights, evostick_inputs(rm_[i], streams_[i].evo_ground));
+    }
+  }
+}
+
+double Simulation::static_overlap(int i) const {
+  const Vec2 c = position(poses_[i]);
+  if (world_.geometry.arena().inner_distance(c) > kR && world_.task.obstacles.empty()) return 0;
+  return std::max(0.0, kR - world_.geometry.static_distance(c));
+}
+
+void Simulation::observe() {
+  double worst_static = 0;
+  for (int i = 0; i < n_; ++i) worst_static = std::max(worst_static, static_overlap(i));
+  penetration_.record_tick(std::max(0.0, tick_max_robot_robot_), worst_static);
+  measure_->observe(tick_, poses_);
+  for (int i = 0; i < n_; ++i) {
+    hash_ = mix(hash_, bits(poses_[i].x));
+    hash_ = mix(hash_, bits(poses_[i].y));
+    hash_ = mix(hash_, bits(poses_[i].theta));
+    hash_ = mix(hash_, static_cast<uint64_t>(states_[i]));
+  }
+}
+
+}  // namespace automode

@@ -1,0 +1,94 @@
+#pragma once
+/// The mutable state of one run and its tick (robot-model.md §3): act → physics → media →
+/// sense + control → observe. Reads a World and a Design it does not own; one run per thread.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/fsm/pfsm_executor.h"
+#include "core/random/random_stream.h"
+#include "core/rm1/reference_model_1_2.h"
+#include "core/util/expected.h"
+#include "simulation/contact_clamp.h"
+#include "simulation/design.h"
+#include "simulation/penetration_stats.h"
+#include "simulation/physics_world.h"
+#include "simulation/simulation_options.h"
+#include "simulation/world.h"
+
+namespace automode {
+
+/// Per-robot random streams (robot-model.md §12).
+struct RobotStreams {
+  RandomStream wheels, prox, light, ground, rab_loss, rab_noise, control, evo_ground;
+  RobotStreams(uint64_t seed, uint64_t robot_index);
+};
+
+class Simulation {
+ public:
+  /// Places the swarm from the seed; fails if placement fails.
+  static Expected<std::unique_ptr<Simulation>> create(const World& world, const Design& design, uint64_t seed,
+                                                      const SimulationOptions& options = {});
+
+  /// Runs one tick; returns false once the task's T ticks are done.
+  bool step();
+  /// Ticks done so far (0 before the first step).
+  int tick() const { return tick_; }
+  int total_ticks() const { return total_ticks_; }
+  uint64_t seed() const { return seed_; }
+
+  std::span<const Pose> poses() const { return poses_; }
+  /// current PFSM state per robot (0 for networks)
+  std::span<const int> states() const { return states_; }
+  const ReferenceModel12& processing(int robot) const { return rm_[robot]; }
+  const RawReadings& readings(int robot) const { return readings_[robot]; }
+  WheelCommand command(int robot) const { return commands_[robot]; }
+  /// hash of every pose and state so far: a fingerprint for determinism tests
+  uint64_t state_hash() const { return hash_; }
+  const PenetrationStats penetration() const { return penetration_.summary(); }
+  int box2d_steps() const { return physics_->box2d_steps(); }
+  ObjectiveResult finish_objective() { return measure_->finish(); }
+
+ private:
+  Simulation(const World& world, const Design& design, uint64_t seed, const SimulationOptions& options,
+             std::vector<Pose> poses);
+  void act_and_move();
+  void media();
+  void sense_and_control();
+  void observe();
+  void sense_proximity(int i);
+  void sense_light(int i);
+  void sense_ground(int i);
+  double static_overlap(int i) const;
+
+  const World& world_;
+  const Design& design_;
+  SimulationOptions options_;
+  uint64_t seed_;
+  int n_;
+  int tick_ = 0;
+  int total_ticks_;
+  double dt_;
+
+  std::vector<Pose> poses_;
+  std::vector<int> states_;
+  std::vector<RobotStreams> streams_;
+  std::vector<ReferenceModel12> rm_;
+  std::vector<PfsmExecutor> executors_;
+  std::vector<WheelCommand> commands_;
+  std::vector<RawReadings> readings_;
+  std::vector<std::vector<RabPacket>> packets_;
+  std::vector<std::vector<int>> close_;  ///< robots within proximity reach, per robot
+  std::vector<ContactPair> contact_pairs_;
+  std::vector<Vec2> velocity_;
+  std::vector<double> omega_;
+  std::unique_ptr<PhysicsWorld> physics_;
+  std::unique_ptr<ObjectiveMeasure> measure_;
+  PenetrationMonitor penetration_;
+  double tick_max_robot_robot_ = 0;
+  uint64_t hash_ = 1469598103934665603ULL;
+};
+
+}  // namespace automode

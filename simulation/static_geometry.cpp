@@ -1,0 +1,127 @@
+#include "simulation/static_geometry.h"
+
+#include <cmath>
+#include <limits>
+
+namespace automode {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vec2 to_local(const StaticBox& b, Vec2 p) {
+  Vec2 d = p - b.box.center;
+  return {b.cos_yaw * d.x + b.sin_yaw * d.y, -b.sin_yaw * d.x + b.cos_yaw * d.y};
+}
+Vec2 dir_to_local(const StaticBox& b, Vec2 d) { return {b.cos_yaw * d.x + b.sin_yaw * d.y, -b.sin_yaw * d.x + b.cos_yaw * d.y}; }
+
+// slab test of the parametric line a + t·d, t ∈ [t0, t1], against the local box; entry t or −1
+double slab_entry(Vec2 a, Vec2 d, Vec2 half, double t0, double t1) {
+  const double ac[2] = {a.x, a.y}, dc[2] = {d.x, d.y}, hc[2] = {half.x, half.y};
+  for (int k = 0; k < 2; ++k) {
+    if (std::fabs(dc[k]) < 1e-15) {
+      if (std::fabs(ac[k]) > hc[k]) return -1;
+      continue;
+    }
+    double ta = (-hc[k] - ac[k]) / dc[k], tb = (hc[k] - ac[k]) / dc[k];
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > t0) t0 = ta;
+    if (tb < t1) t1 = tb;
+    if (t0 > t1) return -1;
+  }
+  return t0;
+}
+}  // namespace
+
+double segment_enters_box(const StaticBox& box, Vec2 a, Vec2 b) {
+  const Vec2 la = to_local(box, a);
+  const Vec2 ld = dir_to_local(box, b - a);
+  return slab_entry(la, ld, box.box.size * 0.5, 0.0, 1.0);
+}
+
+double ray_hits_circle(Vec2 a, Vec2 d, Vec2 c, double r) {
+  const Vec2 m = a - c;
+  const double cc = dot(m, m) - r * r;
+  if (cc <= 0) return 0;  // origin inside (or on) the circle
+  const double b = dot(m, d);
+  if (b > 0) return -1;   // pointing away
+  const double disc = b * b - cc;
+  if (disc < 0) return -1;
+  return -b - std::sqrt(disc);
+}
+
+StaticGeometry::StaticGeometry(const TaskDefinition& task) : task_(&task), arena_(task.arena.side_m) {
+  const double a = arena_.apothem();
+  const double t = task.arena.wall_thickness_m;
+  // walls: inner face on the side, length of the outer side so the corners close
+  const double wall_length = 2 * (a + t) * std::tan(std::numbers::pi / 12);
+  for (int k = 0; k < 12; ++k) {
+    StaticBox w;
+    const double yaw = k * std::numbers::pi / 6;
+    w.box = {arena_.normal(k) * (a + t / 2), {t, wall_length}, yaw};
+    w.height = task.arena.wall_height_m;
+    w.cos_yaw = std::cos(yaw);
+    w.sin_yaw = std::sin(yaw);
+    w.is_wall = true;
+    w.wall_side = k;
+    boxes_.push_back(w);
+  }
+  for (const Obstacle& o : task.obstacles) {
+    StaticBox b;
+    b.box = o.footprint;
+    b.height = o.height;
+    b.cos_yaw = std::cos(o.footprint.yaw);
+    b.sin_yaw = std::sin(o.footprint.yaw);
+    obstacle_indices_.push_back(static_cast<int>(boxes_.size()));
+    boxes_.push_back(b);
+  }
+}
+
+double StaticGeometry::static_distance(Vec2 p) const {
+  double best = kInf;
+  for (const StaticBox& b : boxes_) {
+    const Vec2 l = to_local(b, p);
+    const double dx = std::fmax(std::fabs(l.x) - b.box.size.x / 2, 0.0);
+    const double dy = std::fmax(std::fabs(l.y) - b.box.size.y / 2, 0.0);
+    best = std::fmin(best, std::sqrt(dx * dx + dy * dy));
+  }
+  return best;
+}
+
+double StaticGeometry::ray_static(Vec2 origin, Vec2 dir, double max_length) const {
+  double best = kInf;
+  const double a = arena_.apothem();
+  for (const StaticBox& b : boxes_) {
+    // a wall farther than the ray's reach along its normal cannot be hit
+    if (b.is_wall && a - dot(origin, arena_.normal(b.wall_side)) > max_length) continue;
+    const double t = slab_entry(to_local(b, origin), dir_to_local(b, dir), b.box.size * 0.5, 0.0, max_length);
+    if (t >= 0 && t < best) best = t;
+  }
+  return best;
+}
+
+bool StaticGeometry::blocks_light(Vec2 a, Vec2 b, double bz) const {
+  for (const StaticBox& box : boxes_) {
+    const double t = segment_enters_box(box, a, b);
+    if (t >= 0 && t * bz < box.height) return true;
+  }
+  return false;
+}
+
+bool StaticGeometry::blocks_horizontal(Vec2 a, Vec2 b, double h) const {
+  // a segment between two interior points never crosses a wall of the convex arena
+  for (int i : obstacle_indices_) {
+    const StaticBox& box = boxes_[i];
+    if (box.height > h && segment_enters_box(box, a, b) >= 0) return true;
+  }
+  return false;
+}
+
+double StaticGeometry::floor_luminance(Vec2 p) const {
+  if (!arena_.contains(p)) return task_->floor_base;
+  const auto& patches = task_->patches;
+  for (auto it = patches.rbegin(); it != patches.rend(); ++it)
+    if (region_contains(it->shape, p)) return it->luminance();
+  return task_->floor_base;
+}
+
+}  // namespace automode
