@@ -1,6 +1,5 @@
 #include "core/fsm/fsm_writer.h"
 
-#include <cassert>
 #include <string_view>
 
 #include "core/modules/module_registry.h"
@@ -15,9 +14,10 @@ constexpr std::string_view kEdgeKeys[] = {"p", "w"};
 
 std::string edge_suffix(int i, int j) { return std::to_string(i) + "x" + std::to_string(j); }
 
-// skip-self index of target among the states other than i (§5.1)
-int skip_self(int i, int target) {
-  assert(target != i && "a self-loop cannot be written; run validate_fsm first");
+// skip-self index of target among the k - 1 states other than i (§5.1); a self-loop has none,
+// so it comes out as k - 1, an index the reader refuses, like any out-of-range target
+int skip_self(int i, int target, int k) {
+  if (target == i) return k - 1;
   return target < i ? target : target - 1;
 }
 
@@ -48,7 +48,7 @@ std::string write_fsm(const Pfsm& fsm) {
     for (size_t sj = 0; sj < state.edges.size(); ++sj) {
       const PfsmEdge& edge = state.edges[sj];
       const std::string ij = edge_suffix(i, static_cast<int>(sj));
-      out += " --n" + ij + " " + std::to_string(skip_self(i, edge.target));
+      out += " --n" + ij + " " + std::to_string(skip_self(i, edge.target, static_cast<int>(fsm.states.size())));
       out += " --c" + ij + " " + std::to_string(edge.condition);
       for (auto key : kEdgeKeys)
         if (auto v = edge.params.get(std::string(key))) out += " --" + std::string(key) + ij + " " + format_shortest(*v);

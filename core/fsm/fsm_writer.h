@@ -6,8 +6,8 @@
 
 namespace automode {
 
-/// Canonical numeric string: skip-self targets, behaviour params rwm/att/rep, edge params p/w,
-/// reals in their shortest round-trip form; the Pfsm must pass validate_fsm without errors.
+/// Canonical numeric string (skip-self targets, params rwm/att/rep and p/w, shortest reals); a
+/// target the string cannot express, such as a self-loop, comes out as an index read_fsm refuses.
 std::string write_fsm(const Pfsm& fsm);
 
 /// Paper (Fig. 2) dialect with names and absolute targets, for display only.

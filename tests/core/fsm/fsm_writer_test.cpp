@@ -84,6 +84,15 @@ TEST(FsmWriter, IrrelevantParamsAreWrittenAndReadBack) {
   EXPECT_EQ(back->warnings.size(), 2u);
 }
 
+TEST(FsmWriter, InexpressibleTargetsComeOutAsIndicesTheReaderRefuses) {
+  for (int target : {1, 3, -1}) {  // self-loop of state 1, out of range above and below
+    Pfsm m{{state(1, {}), state(1, {}, {edge(target, 5, {{"p", 0.5}})}), state(1, {})}};
+    auto back = read_fsm(write_fsm(m));
+    ASSERT_FALSE(back.ok()) << write_fsm(m);
+    EXPECT_NE(back.error().message.find("token 9 '--n1x0'"), std::string::npos) << back.error().message;
+  }
+}
+
 TEST(FsmWriterNamed, WritesThePaperDialectWithAbsoluteTargets) {
   EXPECT_EQ(write_fsm_named(fig2()),
             "--nstates 2 --s0 attraction --alpha0 5 --n0 1 --n0x0 1 --c0x0 black-floor --beta0x0 1 --s1 stop --n1 2 "
