@@ -1,4 +1,5 @@
-# Writes OUTPUT: a C++ file defining automode::embedded_task_files(), one entry per file of INPUTS.
+# Writes OUTPUT: a C++ file defining automode::embedded_task_files(), one entry per JSON file of INPUT_DIR.
+file(GLOB INPUTS ${INPUT_DIR}/*.json)
 set(body "#include \"tasks/embedded_task_files.h\"\nnamespace automode {\nstd::span<const EmbeddedFile> embedded_task_files() {\n  static const EmbeddedFile files[] = {\n")
 list(SORT INPUTS)
 foreach(f IN LISTS INPUTS)

@@ -16,8 +16,12 @@ Vec2 position(const Pose& p) { return {p.x, p.y}; }
 template <class F>
 void for_each_near_static(const StaticGeometry& g, Vec2 p, double reach, F&& f) {
   const double a = g.arena().apothem();
+  // well inside the inscribed circle no wall is within reach
+  const double wall_free = a - kR - reach;
+  const bool walls_far = wall_free > 0 && length_squared(p) < wall_free * wall_free;
   for (const StaticBox& b : g.boxes()) {
     if (b.is_wall) {
+      if (walls_far) continue;
       if (a - dot(p, g.arena().normal(b.wall_side)) - kR > reach) continue;
     } else if (b.box.distance(p) - kR > reach) {
       continue;

@@ -20,13 +20,13 @@ Vec2 position(const Pose& p) { return {p.x, p.y}; }
 
 double clip01(double v) { return std::clamp(v, 0.0, 1.0); }
 
-// distance from c to the segment a–b
-double point_segment_distance(Vec2 c, Vec2 a, Vec2 b) {
+// squared distance from c to the segment a–b
+double point_segment_distance_squared(Vec2 c, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double l2 = length_squared(ab);
   double t = l2 > 0 ? dot(c - a, ab) / l2 : 0;
   t = std::clamp(t, 0.0, 1.0);
-  return length(c - (a + ab * t));
+  return length_squared(c - (a + ab * t));
 }
 
 uint64_t mix(uint64_t h, uint64_t v) {
@@ -80,9 +80,17 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
   readings_.assign(n_, {});
   packets_.resize(n_);
   close_.resize(n_);
+  shade_.resize(n_);
   for (int i = 0; i < n_; ++i) {
     packets_[i].reserve(n_);
     close_[i].reserve(n_);
+    shade_[i].reserve(n_);
+  }
+  // a robot occludes a light only where the ray is still below its top, near the sensing robot
+  for (const LightSource& l : world.task.lights) {
+    const double farthest = length(Vec2{l.x, l.y}) + world.geometry.arena().circumradius();
+    const double reach = l.z > epuck::kHeight ? epuck::kHeight / l.z * farthest + kR : farthest + kR;
+    shade_reach_ = std::max(shade_reach_, reach);
   }
   contact_pairs_.reserve(static_cast<size_t>(n_) * (n_ - 1) / 2);
   velocity_.assign(n_, {});
@@ -139,7 +147,9 @@ void Simulation::media() {
   for (int i = 0; i < n_; ++i) {
     packets_[i].clear();
     close_[i].clear();
+    shade_[i].clear();
   }
+  const bool shade_lists = shade_reach_ <= far;
   contact_pairs_.clear();
   tick_max_robot_robot_ = 0;
   for (int i = 0; i < n_; ++i) {
@@ -156,15 +166,23 @@ void Simulation::media() {
         close_[i].push_back(j);
         close_[j].push_back(i);
       }
+      if (shade_lists && d < shade_reach_) {
+        shade_[i].push_back(j);
+        shade_[j].push_back(i);
+      }
       if (d > range) continue;
       // one loss draw per in-range (sender, receiver) pair, in sender-id order per receiver
       const bool to_j = !(streams_[j].rab_loss.uniform() < loss);
       const bool to_i = !(streams_[i].rab_loss.uniform() < loss);
       if (!to_i && !to_j) continue;
       bool blocked = world_.geometry.blocks_horizontal(pi, pj, epuck::kRabHeight);
+      const double lo_x = std::min(pi.x, pj.x) - kR, hi_x = std::max(pi.x, pj.x) + kR;
+      const double lo_y = std::min(pi.y, pj.y) - kR, hi_y = std::max(pi.y, pj.y) + kR;
       for (int k = 0; k < n_ && !blocked; ++k) {
         if (k == i || k == j) continue;
-        if (point_segment_distance(position(poses_[k]), pi, pj) < kR) blocked = true;
+        const Vec2 pk = position(poses_[k]);
+        if (pk.x < lo_x || pk.x > hi_x || pk.y < lo_y || pk.y > hi_y) continue;  // far from the segment
+        if (point_segment_distance_squared(pk, pi, pj) < kR * kR) blocked = true;
       }
       if (blocked) continue;
       const double range_cm = 100 * d - 7;
@@ -194,16 +212,34 @@ void Simulation::sense_proximity(int i) {
   const Vec2 c = position(pose);
   const double nu = options_.sensor_noise;
   RandomStream& rng = streams_[i].prox;
-  const bool near_static = world_.geometry.arena().inner_distance(c) < epuck::kProxReach || !world_.task.obstacles.empty();
+  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
+  const SensorDirections& dirs = sensor_directions();
+  // the statics within reach of any ray; usually none
+  int near[32];
+  int near_count = 0;
+  const auto& boxes = world_.geometry.boxes();
+  const double a = world_.geometry.arena().apothem();
+  const double wall_free = a - epuck::kProxReach;
+  const bool walls_far = length_squared(c) < wall_free * wall_free;
+  for (int b = 0; b < static_cast<int>(boxes.size()) && near_count < 32; ++b) {
+    const StaticBox& box = boxes[b];
+    if (box.is_wall && walls_far) continue;
+    const bool reachable = box.is_wall ? a - dot(c, world_.geometry.arena().normal(box.wall_side)) < epuck::kProxReach
+                                       : box.box.distance(c) < epuck::kProxReach;
+    if (reachable) near[near_count++] = b;
+  }
   for (int k = 0; k < 8; ++k) {
-    const Vec2 dir = unit(pose.theta + kSensorAngles[k]);
+    const Vec2 dir = rotate({dirs.c[k], dirs.s[k]}, ct, st);
     const Vec2 origin = c + dir * epuck::kProxRingRadius;
     double d = epuck::kProxRayLength + 1;
     for (int j : close_[i]) {
       const double t = ray_hits_circle(origin, dir, position(poses_[j]), kR);
       if (t >= 0 && t < d) d = t;
     }
-    if (near_static) d = std::min(d, world_.geometry.ray_static(origin, dir, epuck::kProxRayLength));
+    for (int n = 0; n < near_count; ++n) {
+      const double t = ray_hits_box(boxes[near[n]], origin, dir, epuck::kProxRayLength);
+      if (t >= 0 && t < d) d = t;
+    }
     const double noise = nu * (2 * rng.uniform() - 1);
     readings_[i].proximity[k] = clip01(proximity_response(d) + noise);
   }
@@ -220,11 +256,21 @@ void Simulation::sense_light(int i) {
       const Vec2 seg = lxy - c;
       const double seg_len = length(seg);
       const Vec2 dir = seg_len > 0 ? seg * (1.0 / seg_len) : Vec2{1, 0};
-      for (int k = 0; k < n_ && !blocked; ++k) {
-        if (k == i) continue;
+      // a robot blocks only if the ray enters it below its top: near the start of the segment
+      const double reach = light.z > 0 ? epuck::kHeight / light.z * seg_len + kR : seg_len + kR;
+      auto occludes = [&](int k) {
+        const Vec2 m = position(poses_[k]) - c;
+        if (length_squared(m) > reach * reach || dot(m, dir) < -kR) return false;
         const double t = ray_hits_circle(c, dir, position(poses_[k]), kR);
         // entered within the segment, below the robot's top
-        if (t >= 0 && t <= seg_len && seg_len > 0 && (t / seg_len) * light.z < epuck::kHeight) blocked = true;
+        return t >= 0 && t <= seg_len && seg_len > 0 && (t / seg_len) * light.z < epuck::kHeight;
+      };
+      if (shade_reach_ <= std::max(world_.task.rab.range_m, kCloseReach)) {
+        for (int k : shade_[i])
+          if (occludes(k)) { blocked = true; break; }
+      } else {
+        for (int k = 0; k < n_ && !blocked; ++k)
+          if (k != i && occludes(k)) blocked = true;
       }
     }
     if (blocked) continue;
@@ -269,7 +315,8 @@ void Simulation::sense_and_control() {
 
 double Simulation::static_overlap(int i) const {
   const Vec2 c = position(poses_[i]);
-  if (world_.geometry.arena().inner_distance(c) > kR && world_.task.obstacles.empty()) return 0;
+  const double wall_free = world_.geometry.arena().apothem() - kR;
+  if (world_.task.obstacles.empty() && length_squared(c) < wall_free * wall_free) return 0;
   return std::max(0.0, kR - world_.geometry.static_distance(c));
 }
 

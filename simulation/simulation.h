@@ -81,6 +81,8 @@ class Simulation {
   std::vector<RawReadings> readings_;
   std::vector<std::vector<RabPacket>> packets_;
   std::vector<std::vector<int>> close_;  ///< robots within proximity reach, per robot
+  std::vector<std::vector<int>> shade_;  ///< robots near enough to occlude a light, per robot
+  double shade_reach_ = 0;               ///< farthest distance at which a robot can occlude a light
   std::vector<ContactPair> contact_pairs_;
   std::vector<Vec2> velocity_;
   std::vector<double> omega_;

@@ -38,6 +38,10 @@ double segment_enters_box(const StaticBox& box, Vec2 a, Vec2 b) {
   return slab_entry(la, ld, box.box.size * 0.5, 0.0, 1.0);
 }
 
+double ray_hits_box(const StaticBox& box, Vec2 origin, Vec2 dir, double max_length) {
+  return slab_entry(to_local(box, origin), dir_to_local(box, dir), box.box.size * 0.5, 0.0, max_length);
+}
+
 double ray_hits_circle(Vec2 a, Vec2 d, Vec2 c, double r) {
   const Vec2 m = a - c;
   const double cc = dot(m, m) - r * r;
@@ -93,14 +97,24 @@ double StaticGeometry::ray_static(Vec2 origin, Vec2 dir, double max_length) cons
   for (const StaticBox& b : boxes_) {
     // a wall farther than the ray's reach along its normal cannot be hit
     if (b.is_wall && a - dot(origin, arena_.normal(b.wall_side)) > max_length) continue;
-    const double t = slab_entry(to_local(b, origin), dir_to_local(b, dir), b.box.size * 0.5, 0.0, max_length);
+    const double t = ray_hits_box(b, origin, dir, max_length);
     if (t >= 0 && t < best) best = t;
   }
   return best;
 }
 
 bool StaticGeometry::blocks_light(Vec2 a, Vec2 b, double bz) const {
+  // from an interior point the segment reaches a wall only where it leaves the dodecagon; if the
+  // ray is already above the walls there, no wall can block it
+  const Vec2 d = b - a;
+  double t_exit = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 12; ++k) {
+    const double dn = dot(d, arena_.normal(k));
+    if (dn > 0) t_exit = std::fmin(t_exit, (arena_.apothem() - dot(a, arena_.normal(k))) / dn);
+  }
+  const bool walls_may_block = t_exit <= 1 && t_exit * bz < task_->arena.wall_height_m;
   for (const StaticBox& box : boxes_) {
+    if (box.is_wall && !walls_may_block) continue;
     const double t = segment_enters_box(box, a, b);
     if (t >= 0 && t * bz < box.height) return true;
   }

@@ -49,6 +49,8 @@ class StaticGeometry {
 
 /// Parameter t ∈ [0, 1] at which the segment a + t(b − a) first enters the box footprint, or −1.
 double segment_enters_box(const StaticBox& box, Vec2 a, Vec2 b);
+/// First hit t ∈ [0, max_length] of the ray origin + t·dir (unit dir) with the box, or −1; 0 inside.
+double ray_hits_box(const StaticBox& box, Vec2 origin, Vec2 dir, double max_length);
 /// First t ≥ 0 with |a + t·d − c| ≤ r for the ray a + t·d (unit d), or −1; 0 if a is inside.
 double ray_hits_circle(Vec2 a, Vec2 d, Vec2 c, double r);
 

@@ -4,7 +4,7 @@ file(GLOB TASK_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/tasks/*.j
 set(EMBEDDED_TASKS_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_tasks.cpp)
 add_custom_command(
   OUTPUT ${EMBEDDED_TASKS_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${EMBEDDED_TASKS_CPP} "-DINPUTS=${TASK_FILES}"
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${EMBEDDED_TASKS_CPP} -DINPUT_DIR=${PROJECT_SOURCE_DIR}/resources/tasks
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   DEPENDS ${TASK_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding task files")

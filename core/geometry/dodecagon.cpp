@@ -20,6 +20,7 @@ double Dodecagon::area() const { return 3 * (2 + std::sqrt(3.0)) * side_ * side_
 Vec2 Dodecagon::vertex(int k) const { return unit((15 + 30 * k) * kDeg) * circumradius_; }
 
 bool Dodecagon::contains(Vec2 p) const {
+  if (length_squared(p) <= apothem_ * apothem_) return true;  // inside the inscribed circle
   for (const Vec2& n : normals_)
     if (dot(p, n) > apothem_) return false;
   return true;

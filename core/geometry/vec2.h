@@ -32,6 +32,10 @@ inline Vec2 rotate(Vec2 a, double c, double s) { return {c * a.x - s * a.y, s * 
 /// Wraps an angle into (−π, π].
 inline double wrap_signed(double a) {
   constexpr double two_pi = 2 * std::numbers::pi;
+  // fast path for the common case of one turn off
+  if (a > -std::numbers::pi && a <= std::numbers::pi) return a;
+  if (a > std::numbers::pi && a <= 3 * std::numbers::pi) return a - two_pi;
+  if (a > -3 * std::numbers::pi && a <= -std::numbers::pi) return a + two_pi;
   a = std::fmod(a, two_pi);
   if (a <= -std::numbers::pi) a += two_pi;
   if (a > std::numbers::pi) a -= two_pi;

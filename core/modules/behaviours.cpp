@@ -23,19 +23,17 @@ WheelCommand exploration_step(ExplorationState& s, int r, const ReferenceModel12
 }
 
 WheelCommand phototaxis_step(const ReferenceModel12& rm, double sign) {
-  Vec2 v = rm.light().vector() * sign - rm.prox().vector() * 5.0;
+  Vec2 v = rm.light_vector() * sign - rm.prox_vector() * 5.0;
   return wheels_towards(apply_weak_vector_rule(v), rm.vmax());
 }
 
 WheelCommand attraction_step(const ReferenceModel12& rm, int alpha) {
-  const PolarVector a = rm.rab(alpha);
-  Vec2 v = (a.value > 0 ? a.vector() : Vec2{}) - rm.prox().vector() * 6.0;
+  Vec2 v = rm.rab_vector(alpha) - rm.prox_vector() * 6.0;
   return wheels_towards(apply_weak_vector_rule(v), rm.vmax());
 }
 
 WheelCommand repulsion_step(const ReferenceModel12& rm, int rho) {
-  const PolarVector a = rm.rab(rho);
-  Vec2 v = (a.value > 0 ? a.vector() : Vec2{}) * (-static_cast<double>(rho)) - rm.prox().vector() * 5.0;
+  Vec2 v = rm.rab_vector(rho) * (-static_cast<double>(rho)) - rm.prox_vector() * 5.0;
   return wheels_towards(apply_weak_vector_rule(v), rm.vmax());
 }
 

@@ -5,14 +5,15 @@
 namespace automode {
 
 WheelCommand wheels_towards(Vec2 v, double vmax) {
-  const double theta = wrap_unsigned(angle_of(v));
+  // θ = angle of v in [0, 2π): 0 < θ < π exactly when v.y > 0, and cos θ = v.x / |v|
+  const double cos_theta = v.x / length(v);
   double left, right;
-  if (theta > 0 && theta < std::numbers::pi) {  // target on the left
+  if (v.y > 0) {  // target on the left
     right = 1;
-    left = std::cos(theta);
+    left = cos_theta;
   } else {
     left = 1;
-    right = std::cos(theta);
+    right = cos_theta;
   }
   const double factor = vmax / std::max(std::fabs(left), std::fabs(right));
   return {left * factor, right * factor};

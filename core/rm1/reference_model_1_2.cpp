@@ -14,6 +14,7 @@ void ReferenceModel12::reset(uint8_t own_id) {
   current_.reserve(32);
   ground_count_ = 0;
   ground_head_ = 0;
+  ground_ = 0.5;
   proximity_.fill(0);
   light_.fill(0);
 }
@@ -33,7 +34,7 @@ void ReferenceModel12::update(const RawReadings& r) {
   // the reference map iterates in sender-id order
   std::sort(current_.begin(), current_.end(), [](const RabPacket& a, const RabPacket& b) { return a.sender < b.sender; });
   neighbours_ = static_cast<int>(current_.size());
-  for (const RabPacket& p : current_) buffer_.push_back({p, counter_});
+  for (const RabPacket& p : current_) buffer_.push_back({unit(p.bearing) * (1.0 / (1.0 + p.range_cm)), counter_});
   if (counter_ >= 10) {
     const uint32_t oldest = counter_ - 10;
     auto keep = std::find_if(buffer_.begin(), buffer_.end(), [&](const Buffered& b) { return b.stamp >= oldest; });
@@ -45,44 +46,78 @@ void ReferenceModel12::update(const RawReadings& r) {
   ground_window_[ground_head_] = r.ground;
   ground_head_ = (ground_head_ + 1) % 5;
   ground_count_ = std::min(ground_count_ + 1, 5);
+  int black = 0, white = 0;
+  for (int k = 0; k < ground_count_; ++k)
+    for (double g : ground_window_[k]) {
+      black += g < 0.03;
+      white += g > 0.85;
+    }
+  ground_ = black > 10 ? 0.0 : white > 10 ? 1.0 : 0.5;
 
   proximity_ = r.proximity;
   light_ = r.light;
 }
 
-PolarVector ReferenceModel12::prox() const {
+SensorDirections::SensorDirections() {
+  for (int i = 0; i < 8; ++i) {
+    c[i] = std::cos(kSensorAngles[i]);
+    s[i] = std::sin(kSensorAngles[i]);
+  }
+}
+
+const SensorDirections& sensor_directions() {
+  static const SensorDirections directions;
+  return directions;
+}
+
+namespace {
+Vec2 weighted_sum(const std::array<double, 8>& w) {
+  const SensorDirections& d = sensor_directions();
   Vec2 sum;
-  for (int i = 0; i < 8; ++i) sum += unit(kSensorAngles[i]) * proximity_[i];
+  for (int i = 0; i < 8; ++i) sum += Vec2{d.c[i], d.s[i]} * w[i];
+  return sum;
+}
+}  // namespace
+
+Vec2 ReferenceModel12::prox_vector() const {
+  const Vec2 sum = weighted_sum(proximity_);
+  const double len = length(sum);
+  return len > 1 ? sum * (1.0 / len) : sum;
+}
+
+Vec2 ReferenceModel12::light_vector() const {
+  bool seen = false;
+  for (double l : light_) seen = seen || l > 0.2;
+  if (!seen) return {};
+  const Vec2 sum = weighted_sum(light_);
+  const double len = length(sum);
+  return len > 0 ? sum * (1.0 / len) : Vec2{1, 0};  // angle_of(0) = 0 in the polar form
+}
+
+Vec2 ReferenceModel12::rab_vector(double alpha) const {
+  Vec2 sum;
+  for (const Buffered& b : buffer_) sum += b.weighted;
+  return sum * alpha;
+}
+
+PolarVector ReferenceModel12::prox() const {
+  const Vec2 sum = weighted_sum(proximity_);
   double len = length(sum);
   return {std::min(1.0, len), angle_of(sum)};
 }
 
 PolarVector ReferenceModel12::light() const {
   bool seen = false;
-  Vec2 sum;
-  for (int i = 0; i < 8; ++i) {
-    if (light_[i] > 0.2) seen = true;
-    sum += unit(kSensorAngles[i]) * light_[i];
-  }
+  for (double l : light_) seen = seen || l > 0.2;
   if (!seen) return {0, 0};
-  return {1, angle_of(sum)};
+  return {1, angle_of(weighted_sum(light_))};
 }
 
-double ReferenceModel12::ground() const {
-  int black = 0, white = 0;
-  for (int s = 0; s < ground_count_; ++s)
-    for (double g : ground_window_[s]) {
-      if (g < 0.03) ++black;
-      if (g > 0.85) ++white;
-    }
-  if (black > 10) return 0.0;
-  if (white > 10) return 1.0;
-  return 0.5;
-}
 
 PolarVector ReferenceModel12::rab(double alpha) const {
   Vec2 sum;
-  for (const Buffered& b : buffer_) sum += unit(b.packet.bearing) * (alpha / (1.0 + b.packet.range_cm));
+  for (const Buffered& b : buffer_) sum += b.weighted;
+  sum = sum * alpha;
   return {length(sum), angle_of(sum)};
 }
 

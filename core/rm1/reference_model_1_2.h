@@ -29,12 +29,16 @@ class ReferenceModel12 {
   PolarVector prox() const;
   PolarVector light() const;
   /// 0 black, 0.5 gray, 1 white from the window's up to 15 readings
-  double ground() const;
+  double ground() const { return ground_; }
   /// distinct senders heard this tick (after loss; own id and zero-bearing first packets excluded)
   int neighbours() const { return neighbours_; }
   /// Σ (α / (1 + range_cm))·u(bearing) over the buffered packets
   PolarVector rab(double alpha) const;
   double vmax() const { return kVmax; }
+  /// the same three queries as plain vectors (length and direction as above), without trigonometry
+  Vec2 prox_vector() const;
+  Vec2 light_vector() const;
+  Vec2 rab_vector(double alpha) const;
 
   const std::array<double, 8>& raw_proximity() const { return proximity_; }
   const std::array<double, 8>& raw_light() const { return light_; }
@@ -43,7 +47,7 @@ class ReferenceModel12 {
 
  private:
   struct Buffered {
-    RabPacket packet;
+    Vec2 weighted;  ///< u(bearing) / (1 + range_cm), so rab(α) = α·Σ weighted
     uint32_t stamp;
   };
   uint8_t own_id_ = 0;
@@ -54,6 +58,7 @@ class ReferenceModel12 {
   std::array<std::array<double, 3>, 5> ground_window_{};
   int ground_count_ = 0;  ///< steps held, ≤ 5
   int ground_head_ = 0;   ///< next slot to write
+  double ground_ = 0.5;   ///< the window's decision, computed at update
   std::array<double, 8> proximity_{};
   std::array<double, 8> light_{};
 };

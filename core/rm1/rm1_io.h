@@ -12,6 +12,13 @@ inline constexpr std::array<double, 8> kSensorAngles = {
     std::numbers::pi / 10.5884, std::numbers::pi / 3.5999, std::numbers::pi / 2,      std::numbers::pi / 1.2,
     std::numbers::pi / 0.8571,  std::numbers::pi / 0.6667, std::numbers::pi / 0.5806, std::numbers::pi / 0.5247};
 
+/// Unit vectors u(θ_i) of the 8 sensor directions.
+struct SensorDirections {
+  std::array<double, 8> c{}, s{};
+  SensorDirections();
+};
+const SensorDirections& sensor_directions();
+
 /// One range-and-bearing packet as received (robot-model.md §8).
 struct RabPacket {
   uint8_t sender = 0;     ///< sender id 1..N

@@ -1,0 +1,22 @@
+#pragma once
+/// Each CLI command registers itself on the app and leaves the action to run after parsing.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace automode::cli {
+
+/// The action chosen by the parsed command line; returns the exit code.
+using Action = std::function<int()>;
+
+void register_evaluate(CLI::App& app, Action& action);
+void register_fsm(CLI::App& app, Action& action);
+void register_modules(CLI::App& app, Action& action);
+void register_tasks(CLI::App& app, Action& action);
+void register_record(CLI::App& app, Action& action);
+void register_score(CLI::App& app, Action& action);
+void register_bench(CLI::App& app, Action& action);
+/// the embedded default job run by `automode` with no command
+int run_main_job();
+
+}  // namespace automode::cli

@@ -1,0 +1,105 @@
+#include "headless/design_input.h"
+
+#include <sstream>
+
+#include "core/fsm/fsm_reader.h"
+#include "core/fsm/fsm_writer.h"
+#include "core/util/number_format.h"
+#include "headless/atomic_file.h"
+#include "headless/cli_error.h"
+#include "tasks/task_catalog.h"
+
+namespace automode::cli {
+
+std::vector<std::string> normalise_arguments(int argc, char** argv) {
+  std::vector<std::string> out;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if ((a == "--fsm" || a == "--weights") && i + 1 < argc) {
+      out.push_back(a + "=" + argv[++i]);
+    } else if (a == "--fsm-config" || a == "--nstates") {
+      // the rest of the command line is the FSM, as automode_main reads it
+      std::string fsm;
+      for (int j = (a == "--nstates" ? i : i + 1); j < argc; ++j) fsm += (fsm.empty() ? "" : " ") + std::string(argv[j]);
+      out.push_back("--fsm=" + fsm);
+      break;
+    } else {
+      out.push_back(a);
+    }
+  }
+  return out;
+}
+
+void add_design_options(CLI::App* c, DesignInput& in) {
+  c->add_option("--fsm", in.fsm, "the FSM string (one argument), canonical or paper dialect");
+  c->add_option("--fsm-file", in.fsm_file, "a file holding the FSM string");
+  c->add_option("--weights", in.weights, "EvoStick network: 50 weights (one argument)");
+  c->add_option("--weights-file", in.weights_file, "a file holding the 50 EvoStick weights");
+  c->add_flag("--lenient", in.lenient, "unknown tokens and values outside the design space become warnings");
+  c->add_flag("--legacy-absolute-targets", in.legacy_targets, "read numeric targets as absolute state indices (pre-2017)");
+}
+
+namespace {
+Design weights_from_text(const std::string& text, const std::string& source) {
+  std::string cleaned = text;
+  for (char& ch : cleaned)
+    if (ch == ',' || ch == '[' || ch == ']') ch = ' ';
+  std::istringstream in(cleaned);
+  EvoWeights w{};
+  std::string token;
+  int count = 0;
+  while (in >> token) {
+    auto v = parse_real(token);
+    if (!v) throw UsageError(source + ": weight " + std::to_string(count + 1) + " '" + token + "': expected a number");
+    if (count >= kEvoWeights) throw UsageError(source + ": expected " + std::to_string(kEvoWeights) + " weights, got more");
+    if (*v < -kEvoWeightLimit || *v > kEvoWeightLimit)
+      throw UsageError(source + ": weight " + std::to_string(count + 1) + " = " + token + ": expected a value in [-5, 5]");
+    w[count++] = *v;
+  }
+  if (count != kEvoWeights)
+    throw UsageError(source + ": expected " + std::to_string(kEvoWeights) + " weights, got " + std::to_string(count));
+  return Design::from_weights(w);
+}
+}  // namespace
+
+LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm) {
+  const int given = !in.fsm.empty() + !in.fsm_file.empty() + !in.weights.empty() + !in.weights_file.empty();
+  if (given > 1) throw UsageError("give one design: --fsm, --fsm-file, --weights or --weights-file");
+  LoadedDesign out;
+  if (!in.weights.empty() || !in.weights_file.empty()) {
+    const std::string text = in.weights.empty() ? read_file(in.weights_file) : in.weights;
+    out.design = weights_from_text(text, in.weights.empty() ? in.weights_file : "--weights");
+    std::ostringstream s;
+    for (int i = 0; i < kEvoWeights; ++i) s << (i ? " " : "") << format_shortest(out.design.weights[i]);
+    out.text = s.str();
+    return out;
+  }
+  std::string text = in.fsm;
+  std::string source = "--fsm";
+  if (!in.fsm_file.empty()) {
+    text = read_file(in.fsm_file);
+    source = in.fsm_file;
+  }
+  if (given == 0) {
+    if (fallback_fsm.empty()) throw UsageError("no design given: expected --fsm STRING or --fsm-file FILE");
+    text = fallback_fsm;
+    source = "default FSM";
+  }
+  FsmReadOptions options;
+  options.lenient = in.lenient;
+  options.legacy_absolute_targets = in.legacy_targets;
+  auto read = read_fsm(text, options);
+  if (!read) throw UsageError(source + ": " + read.error().message);
+  out.design = Design::from_fsm(read->fsm);
+  out.text = write_fsm(read->fsm);
+  out.warnings = read->warnings;
+  return out;
+}
+
+TaskDefinition load_task(const std::string& name) {
+  auto task = find_task(name);
+  if (!task) throw UsageError(task.error().message);
+  return std::move(*task);
+}
+
+}  // namespace automode::cli

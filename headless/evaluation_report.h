@@ -1,0 +1,30 @@
+#pragma once
+/// Runs a design on a task for several seeds and prints the scores as a table, CSV or JSON.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "simulation/evaluation.h"
+
+namespace automode::cli {
+
+struct EvaluationRequest {
+  std::string task_name;
+  int runs = 10;
+  uint64_t seed = 1;
+  int jobs = 0;  ///< 0: one per core
+  std::string format = "table";
+  bool progress = true;
+};
+
+/// Evaluates seeds seed, seed+1, …; throws UsageError when a run fails (e.g. placement).
+std::vector<EvaluationResult> run_seeds(const World& world, const Design& design, uint64_t first_seed, int runs,
+                                        int jobs, bool progress, const std::string& label);
+
+/// Prints the results; JSON has task, direction, runs (seed, score, flags), mean, median.
+std::string format_evaluation(const TaskDefinition& task, const std::string& design_text, uint64_t first_seed,
+                              const std::vector<EvaluationResult>& results, const std::string& format);
+
+double median_of(std::vector<double> values);
+
+}  // namespace automode::cli
