@@ -113,7 +113,7 @@ std::string describe_task(const TaskDefinition& t) {
   if (t.objective.definition) s << ": " << describe_objective(*t.objective.definition);
   s << "\n";
   for (const TaskIssue& issue : check_paper_constraints(t))
-    s << "  " << (issue.error ? "error:       " : "warning:     ") << issue.field << ": " << issue.message << "\n";
+    s << "  " << (issue.error ? "4.1.1 error: " : "warning:     ") << issue.field << ": " << issue.message << "\n";
   return s.str();
 }
 
