@@ -17,4 +17,11 @@ Design Design::from_weights(const EvoWeights& weights) {
   return d;
 }
 
+Design Design::from_function(ControllerFunction function) {
+  Design d;
+  d.kind = Kind::Function;
+  d.function = std::make_shared<const ControllerFunction>(std::move(function));
+  return d;
+}
+
 }  // namespace automode

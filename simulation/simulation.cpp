@@ -52,6 +52,12 @@ RobotStreams::RobotStreams(uint64_t seed, uint64_t i)
 
 Expected<std::unique_ptr<Simulation>> Simulation::create(const World& world, const Design& design, uint64_t seed,
                                                          const SimulationOptions& options) {
+  if (!options.initial_poses.empty()) {
+    if (static_cast<int>(options.initial_poses.size()) != world.task.robot_count)
+      return Error{"initial poses: expected " + std::to_string(world.task.robot_count) + " robots, got " +
+                   std::to_string(options.initial_poses.size())};
+    return std::unique_ptr<Simulation>(new Simulation(world, design, seed, options, options.initial_poses));
+  }
   RandomStream placement(seed, StreamKind::Placement, 0);
   auto poses = place_robots(world.geometry, world.task.robot_count, placement);
   if (!poses) return poses.error();
@@ -304,11 +310,15 @@ void Simulation::sense_and_control() {
     sense_ground(i);
     readings_[i].packets = packets_[i];
     rm_[i].update(readings_[i]);
-    if (design_.kind == Design::Kind::Fsm) {
-      commands_[i] = executors_[i].step(rm_[i], streams_[i].control);
-      states_[i] = executors_[i].state();
-    } else {
-      commands_[i] = evostick_outputs(design_.weights, evostick_inputs(rm_[i], streams_[i].evo_ground));
+    switch (design_.kind) {
+      case Design::Kind::Fsm:
+        commands_[i] = executors_[i].step(rm_[i], streams_[i].control);
+        states_[i] = executors_[i].state();
+        break;
+      case Design::Kind::Network:
+        commands_[i] = evostick_outputs(design_.weights, evostick_inputs(rm_[i], streams_[i].evo_ground));
+        break;
+      case Design::Kind::Function: commands_[i] = (*design_.function)(i, rm_[i], streams_[i].control); break;
     }
   }
 }

@@ -1,5 +1,9 @@
 #pragma once
 /// World options of a run that are not part of the task (robot-model.md §6, §8, §11).
+#include <vector>
+
+#include "core/geometry/pose.h"
+
 namespace automode {
 
 struct SimulationOptions {
@@ -14,6 +18,8 @@ struct SimulationOptions {
   int position_iterations = 2;
   /// predicted overlaps below this (m) are left to the clamp alone; above it Box2D resolves the tick
   double box2d_overlap_threshold = 1e-4;
+  /// start from these poses (robot i at index i) instead of the task's random placement
+  std::vector<Pose> initial_poses;
 };
 
 }  // namespace automode
