@@ -1,0 +1,223 @@
+#include "simulation/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "simulation/epuck_geometry.h"
+#include "simulation/evaluation.h"
+#include "test_worlds.h"
+
+namespace automode {
+namespace {
+
+using testing::make_task;
+
+SimulationOptions noise_free(std::vector<Pose> poses) {
+  SimulationOptions o;
+  o.sensor_noise = 0;
+  o.wheel_noise_sd = 0;
+  o.initial_poses = std::move(poses);
+  return o;
+}
+
+Design constant(WheelCommand c) {
+  return Design::from_function([c](int, const ReferenceModel12&, RandomStream&) { return c; });
+}
+
+std::unique_ptr<Simulation> start(const World& w, const Design& d, const SimulationOptions& o, uint64_t seed = 1) {
+  auto s = Simulation::create(w, d, seed, o);
+  EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
+  return std::move(*s);
+}
+
+// robot-model.md §13: (0.12, 0.12) for 120 s → 0.12 × 119.9 = 14.388 m, no motion in tick 1
+TEST(Simulation, StraightRunWithoutNoiseTravels14388mm) {
+  const World world(make_task(1, 120, 8.0));  // apothem ≈ 14.9 m: no wall on the way
+  const Design d = constant({0.12, 0.12});
+  auto s = start(world, d, noise_free({{-7.0, 0, 0}}));
+  s->step();
+  EXPECT_DOUBLE_EQ(s->poses()[0].x, -7.0);  // tick 1: the command is still zero
+  while (s->step()) {}
+  EXPECT_EQ(s->tick(), 1200);
+  EXPECT_NEAR(s->poses()[0].x - (-7.0), 14.388, 1e-9);
+  EXPECT_NEAR(s->poses()[0].y, 0.0, 1e-12);
+}
+
+// (−0.12, 0.12) → ω = 0.24 / 0.053 = 4.528 rad/s, 0.4528 rad per tick
+TEST(Simulation, SpinWithoutNoiseTurns04528RadPerTick) {
+  const World world(make_task(1, 10, 0.66));
+  const Design d = constant({-0.12, 0.12});
+  auto s = start(world, d, noise_free({{0, 0, 0}}));
+  s->step();
+  s->step();
+  EXPECT_NEAR(s->poses()[0].theta, 0.24 / 0.053 * 0.1, 1e-12);
+  EXPECT_NEAR(s->poses()[0].x, 0.0, 1e-12);
+}
+
+TEST(Simulation, WheelCommandsAreClampedToRm1Range) {
+  const World world(make_task(1, 10, 8.0));
+  const Design d = constant({1.0, 1.0});
+  auto s = start(world, d, noise_free({{0, 0, 0}}));
+  s->step();
+  s->step();
+  EXPECT_NEAR(s->poses()[0].x, 0.016, 1e-12);  // 0.16 m/s for 0.1 s
+}
+
+// robot-model.md §13: two robots 0.30 m apart, unoccluded, loss 0 → range 23 cm, exact bearing
+TEST(Simulation, RabPacketHasGapInCentimetresAndSignedBearing) {
+  const World world(make_task(2, 10, 0.66, "", 0.0));
+  const Design d = constant({0, 0});
+  const double heading = 0.3;
+  auto s = start(world, d, noise_free({{0, 0, heading}, {0.3 * std::cos(1.0), 0.3 * std::sin(1.0), 2.0}}));
+  s->step();
+  const auto packets = s->processing(0).current_packets();
+  ASSERT_EQ(packets.size(), 1u);
+  EXPECT_EQ(packets[0].sender, 2);
+  EXPECT_NEAR(packets[0].range_cm, 23.0, 1e-9);
+  EXPECT_NEAR(packets[0].bearing, 1.0 - heading, 1e-12);
+  EXPECT_EQ(s->processing(0).neighbours(), 1);
+  // and robot 2 sees robot 1 behind-left of its own heading: bearing wraps into (−π, π]
+  const auto back = s->processing(1).current_packets();
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_NEAR(back[0].bearing, wrap_signed(1.0 + std::numbers::pi - 2.0), 1e-12);
+}
+
+TEST(Simulation, RabRangeIsSevenTenthsOfAMetreAndRobotsOcclude) {
+  const World world(make_task(3, 10, 0.66, "", 0.0));
+  const Design d = constant({0, 0});
+  // robot 3 sits between 1 and 2; robot 2 is 0.69 m from robot 1
+  auto s = start(world, d, noise_free({{-0.345, 0, 0}, {0.345, 0, 0}, {0, 0.01, 0}}));
+  s->step();
+  for (const auto& p : s->processing(0).current_packets()) EXPECT_NE(p.sender, 2) << "robot 3 occludes robot 2";
+  EXPECT_EQ(s->processing(0).neighbours(), 1);
+  const World apart(make_task(2, 10, 0.66, "", 0.0));
+  auto s2 = start(apart, d, noise_free({{-0.36, 0, 0}, {0.36, 0, 0}}));
+  s2->step();
+  EXPECT_EQ(s2->processing(0).neighbours(), 0);  // 0.72 m > 0.7 m
+}
+
+// loss 0.85: about 15 % of in-range packets arrive
+TEST(Simulation, RabLossRateIsTheTaskParameter) {
+  const World world(make_task(2, 1000, 0.66));
+  const Design d = constant({0, 0});
+  // not straight ahead: a first packet with bearing exactly 0 is refused (quirk C7)
+  auto s = start(world, d, noise_free({{-0.1, 0, 0}, {0.1, 0.05, 0}}), 7);
+  int received = 0, ticks = 0;
+  while (s->step()) {
+    received += s->processing(0).neighbours();
+    ++ticks;
+  }
+  const double rate = static_cast<double>(received) / ticks;
+  EXPECT_NEAR(rate, 0.15, 0.015);  // 10 000 Bernoulli draws: sd 0.0036
+}
+
+// proximity reading of a neighbour straight at the 90° sensor, d = gap from the ray origin
+TEST(Simulation, ProximityReadsTheArgosCurveAtKnownDistances) {
+  const World world(make_task(2, 10, 0.66));
+  const Design d = constant({0, 0});
+  for (double gap : {0.0, 0.01, 0.02, 0.03, 0.05}) {
+    const double y = epuck::kProxRingRadius + gap + epuck::kRadius;
+    auto s = start(world, d, noise_free({{0, 0, 0}, {0, y, 0}}));
+    s->step();
+    const double expected = std::clamp(298.701 * gap * gap - 36.8961 * gap + 1.08212, 0.0, 1.0);
+    EXPECT_NEAR(s->readings(0).proximity[2], gap < 0.048 ? expected : 0.0, 1e-9) << "gap " << gap;
+    EXPECT_DOUBLE_EQ(s->readings(0).proximity[6], 0.0);
+  }
+}
+
+// robot-model.md §5.2: a ray whose origin lies inside a touching neighbour reads 1 (d = 0)
+TEST(Simulation, TouchingNeighbourSaturatesTheSensor) {
+  const World world(make_task(2, 10, 0.66));
+  const Design d = constant({0, 0});
+  auto s = start(world, d, noise_free({{0, 0, 0}, {0, 0.0705, 0}}));
+  s->step();
+  EXPECT_DOUBLE_EQ(s->readings(0).proximity[2], 1.0);
+}
+
+TEST(Simulation, GroundSensorsReadPatchesAheadOfTheCentre) {
+  const std::string patch = R"("patches": [{"shape": "rectangle", "center": [0.03, 0.5], "size": [0.01, 1.0], "yaw_deg": 0, "color": "black"}])";
+  const World world(make_task(1, 10, 0.66, patch));
+  const Design d = constant({0, 0});
+  auto s = start(world, d, noise_free({{0, 0.5, 0}}));  // sensors at x = 0.03: on the strip
+  s->step();
+  for (double g : s->readings(0).ground) EXPECT_DOUBLE_EQ(g, 0.0);
+  auto s2 = start(world, d, noise_free({{0, 0.5, std::numbers::pi}}));  // facing away: gray
+  s2->step();
+  for (double g : s2->readings(0).ground) EXPECT_NEAR(g, kLuminanceGray, 1e-12);
+}
+
+TEST(Simulation, LightIsShadedByAnotherRobot) {
+  // a low light inside the arena, straight ahead of robot 1: sensor 0 (17°) reads
+  // f·(1 − 2·17/180) with f = exp(−2·0.304/2) ≈ 0.738, ≈ 0.60
+  const std::string light = R"("lights": [{"position": [0, 1.1, 0.05], "intensity": 2}])";
+  const World world(make_task(2, 10, 0.66, light));
+  const Design d = constant({0, 0});
+  auto lit = start(world, d, noise_free({{0, 0.8, std::numbers::pi / 2}, {0.5, 0, 0}}));
+  lit->step();
+  const double f = std::exp(-std::sqrt(0.3 * 0.3 + 0.05 * 0.05));
+  EXPECT_NEAR(lit->readings(0).light[0], f * (1 - 2 * kSensorAngles[0] / std::numbers::pi), 1e-9);
+  auto shaded = start(world, d, noise_free({{0, 0.8, std::numbers::pi / 2}, {0, 0.9, 0}}));
+  shaded->step();
+  for (double l : shaded->readings(0).light) EXPECT_DOUBLE_EQ(l, 0.0);
+  SimulationOptions through = noise_free({{0, 0.8, std::numbers::pi / 2}, {0, 0.9, 0}});
+  through.light_occluded_by_robots = false;
+  auto seen = start(world, d, through);
+  seen->step();
+  EXPECT_GT(seen->readings(0).light[0], 0.5);
+}
+
+TEST(Simulation, NoiseIsUniformAndClippedOnEmptyReadings) {
+  const World world(make_task(1, 100, 0.66));
+  const Design d = constant({0, 0});
+  SimulationOptions o;
+  o.initial_poses = {{0, 0, 0}};
+  auto s = start(world, d, o);
+  int zeros = 0, total = 0;
+  double max_reading = 0;
+  while (s->step())
+    for (double p : s->readings(0).proximity) {
+      zeros += p == 0.0;
+      max_reading = std::max(max_reading, p);
+      ++total;
+    }
+  EXPECT_NEAR(static_cast<double>(zeros) / total, 0.5, 0.03);  // max(0, U(−0.05, 0.05))
+  EXPECT_LE(max_reading, 0.05);
+}
+
+TEST(Simulation, RobotsNeverPassThroughWallsOrEachOther) {
+  const World world(make_task(2, 60, 0.66));
+  const Design d = constant({0.12, 0.12});
+  // both drive head-on into each other, then slide until the wall
+  auto s = start(world, d, noise_free({{-0.3, 0, 0}, {0.3, 0, std::numbers::pi}}));
+  while (s->step()) {}
+  const PenetrationStats p = s->penetration();
+  EXPECT_LE(p.max_robot_robot, kRobotRobotBound);
+  EXPECT_LE(p.max_robot_static, kRobotStaticBound);
+  for (const Pose& q : s->poses()) EXPECT_TRUE(world.geometry.arena().contains({q.x, q.y}));
+}
+
+TEST(Simulation, PlacementFailsWithAClearMessageWhenTheArenaIsFull) {
+  // a dodecagon of side 0.1 m (0.11 m²) cannot hold 30 e-pucks (0.0038 m² each, far from dense packing)
+  const World world(make_task(30, 10, 0.1));
+  auto s = Simulation::create(world, constant({0, 0}), 1);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("placement failed: robot "), std::string::npos) << s.error().message;
+}
+
+TEST(Simulation, PlacementKeepsRobotsApartAndInside) {
+  const World world(testing::builtin("sca"));
+  auto s = Simulation::create(world, constant({0, 0}), 42);
+  ASSERT_TRUE(s.ok());
+  const auto poses = (*s)->poses();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Vec2 p{poses[i].x, poses[i].y};
+    EXPECT_LE(length(p), 1.2 + 1e-12);
+    EXPECT_GE(world.geometry.static_distance(p), epuck::kRadius);
+    for (size_t j = i + 1; j < poses.size(); ++j)
+      EXPECT_GE(length(p - Vec2{poses[j].x, poses[j].y}), 2 * epuck::kRadius);
+  }
+}
+
+}  // namespace
+}  // namespace automode
