@@ -100,6 +100,8 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
   }
   contact_pairs_.reserve(static_cast<size_t>(n_) * (n_ - 1) / 2);
   velocity_.assign(n_, {});
+  heading_.resize(n_);
+  for (int i = 0; i < n_; ++i) heading_[i] = unit(poses_[i].theta);
   omega_.assign(n_, 0);
   physics_ = std::make_unique<PhysicsWorld>(world.geometry, poses_, options.velocity_iterations,
                                             options.position_iterations);
@@ -128,7 +130,7 @@ void Simulation::act_and_move() {
     r *= 1 + options_.wheel_noise_sd * nr;
     const double v = (l + r) / 2;
     omega_[i] = (r - l) / epuck::kWheelDistance;
-    velocity_[i] = unit(poses_[i].theta) * v;
+    velocity_[i] = heading_[i] * v;
   }
   const StaticGeometry& g = world_.geometry;
   clamp_velocities(g, poses_, velocity_, contact_pairs_, dt_, options_.clamp_passes);
@@ -142,7 +144,10 @@ void Simulation::act_and_move() {
       poses_[i].theta += omega_[i] * dt_;
     }
   }
-  for (Pose& p : poses_) p.theta = wrap_signed(p.theta);
+  for (int i = 0; i < n_; ++i) {
+    poses_[i].theta = wrap_signed(poses_[i].theta);
+    heading_[i] = unit(poses_[i].theta);
+  }
 }
 
 void Simulation::media() {
@@ -218,7 +223,7 @@ void Simulation::sense_proximity(int i) {
   const Vec2 c = position(pose);
   const double nu = options_.sensor_noise;
   RandomStream& rng = streams_[i].prox;
-  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
+  const double ct = heading_[i].x, st = heading_[i].y;
   const SensorDirections& dirs = sensor_directions();
   // the statics within reach of any ray; usually none
   int near[32];
@@ -292,7 +297,7 @@ void Simulation::sense_light(int i) {
 
 void Simulation::sense_ground(int i) {
   const Pose& pose = poses_[i];
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double c = heading_[i].x, s = heading_[i].y;
   const double offsets[3] = {epuck::kGroundSensorY, 0.0, -epuck::kGroundSensorY};
   const double nu = options_.sensor_noise;
   RandomStream& rng = streams_[i].ground;

@@ -84,6 +84,7 @@ class Simulation {
   std::vector<std::vector<int>> shade_;  ///< robots near enough to occlude a light, per robot
   double shade_reach_ = 0;               ///< farthest distance at which a robot can occlude a light
   std::vector<ContactPair> contact_pairs_;
+  std::vector<Vec2> heading_;  ///< u(θ) of every robot at its current pose
   std::vector<Vec2> velocity_;
   std::vector<double> omega_;
   std::unique_ptr<PhysicsWorld> physics_;

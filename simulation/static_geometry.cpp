@@ -107,12 +107,19 @@ bool StaticGeometry::blocks_light(Vec2 a, Vec2 b, double bz) const {
   // from an interior point the segment reaches a wall only where it leaves the dodecagon; if the
   // ray is already above the walls there, no wall can block it
   const Vec2 d = b - a;
-  double t_exit = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 12; ++k) {
-    const double dn = dot(d, arena_.normal(k));
-    if (dn > 0) t_exit = std::fmin(t_exit, (arena_.apothem() - dot(a, arena_.normal(k))) / dn);
+  const double wall_h = task_->arena.wall_height_m;
+  // the exit lies at least (apothem − |a|) away horizontally, where the ray is already that high
+  const double seg = length(d);
+  const double clearance = arena_.apothem() - length(a);
+  bool walls_may_block = !(clearance > 0 && seg > 0 && clearance / seg * bz >= wall_h);
+  if (walls_may_block) {
+    double t_exit = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 12; ++k) {
+      const double dn = dot(d, arena_.normal(k));
+      if (dn > 0) t_exit = std::fmin(t_exit, (arena_.apothem() - dot(a, arena_.normal(k))) / dn);
+    }
+    walls_may_block = t_exit <= 1 && t_exit * bz < wall_h;
   }
-  const bool walls_may_block = t_exit <= 1 && t_exit * bz < task_->arena.wall_height_m;
   for (const StaticBox& box : boxes_) {
     if (box.is_wall && !walls_may_block) continue;
     const double t = segment_enters_box(box, a, b);
