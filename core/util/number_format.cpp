@@ -26,6 +26,7 @@ std::optional<double> parse_real(std::string_view token) {
   std::string_view body = token;
   if (body.front() == '+') body.remove_prefix(1);  // from_chars refuses a leading '+'
   if (body.empty()) return std::nullopt;
+  if (body.size() < token.size() && body.front() == '-') return std::nullopt;  // "+-1": one sign only
   // only plain decimal notation: no inf, nan or hex
   for (char c : body) {
     bool allowed = (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+';

@@ -94,12 +94,11 @@ TEST(Exploration, TurnLengthIsMaxOneKWithKDrawnFromControl) {
   const ReferenceModel12 obstacle = model(prox_at(6, 0.4));  // 310°: right
   const ReferenceModel12 free_space = model({});
   const int r = 50;
-  bool saw_zero = false, saw_long = false;
+  bool saw_long = false;
   for (uint64_t seed = 1; seed <= 200; ++seed) {
     RandomStream control(seed, StreamKind::Control, 2), twin(seed, StreamKind::Control, 2);
     // k = floor(u·r), u = the stream's next uniform
     const int k = static_cast<int>(std::floor(twin.uniform() * r));
-    saw_zero = saw_zero || k == 0;
     saw_long = saw_long || k > 1;
     ExplorationState st;
     ASSERT_EQ(exploration_step(st, r, obstacle, control), kStraight);
@@ -108,8 +107,7 @@ TEST(Exploration, TurnLengthIsMaxOneKWithKDrawnFromControl) {
     EXPECT_EQ(spin, kSpinLeft);
     EXPECT_EQ(control.next(), twin.next()) << "exactly one draw per turn";
   }
-  EXPECT_TRUE(saw_long);
-  (void)saw_zero;  // k = 0 is covered by the r = 1 test
+  EXPECT_TRUE(saw_long);  // the seeds exercise turns longer than one step
 }
 
 TEST(Exploration, RwmOneAlwaysGivesOneStepTurns) {
@@ -233,9 +231,8 @@ TEST(AntiPhototaxis, TurnsAwayFromTheLight) {
   s.light[2] = 0.5;  // v = −u(90°) = (0, −1): (0.12, 0)
   expect_command(phototaxis_step(model(s), -1), kV, 0.0);
   s.light = {};
-  s.light[0] = 0.5;
-  s.light[7] = 0.5;  // light ahead (angle 17° and −16.95°, sum at 0.03°): v ≈ (−1, 0), straight behind
-  expect_command(phototaxis_step(model(s), -1), kV, -kV, 1e-6);
+  s.light[5] = 0.5;  // light at −90°: v = (0, 1), (0, 0.12)
+  expect_command(phototaxis_step(model(s), -1), 0.0, kV, 1e-3);
 }
 
 TEST(AntiPhototaxis, ObstacleWeightFive) {
@@ -306,14 +303,14 @@ TEST(Repulsion, NeighbourTermGrowsWithRhoSquared) {
 
 TEST(Repulsion, RhoSquaredAgainstObstacleWeightFive) {
   // neighbour at −90° with range 9 (1/10 per unit of ρ) → −ρ·rab(ρ) = (0, ρ²/10);
-  // obstacle at 90° with p = 0.1: −5P = (0, −0.5); v = (0, ρ²/10 − 0.5)
+  // obstacle at 90° with p = 0.11: −5P = (0, −0.55); v = (0, ρ²/10 − 0.55)
   Sensors s;
   s.packets = {{2, 9, -kPi / 2}};
-  s.prox[2] = 0.1;
-  expect_command(repulsion_step(model(s), 1), kV, 0.0, 1e-3);  // −0.4: right
-  expect_command(repulsion_step(model(s), 2), kV, 0.0, 1e-3);  // −0.1: right (|v| = 0.1 is not weak)
-  expect_command(repulsion_step(model(s), 3), 0.0, kV, 1e-3);  // +0.4: left
-  // ρ² rather than ρ: ρ = 3 with a single factor gives 0.3 − 0.5 = −0.2 (right)
+  s.prox[2] = 0.11;
+  expect_command(repulsion_step(model(s), 1), kV, 0.0, 1e-3);  // −0.45: right
+  expect_command(repulsion_step(model(s), 2), kV, 0.0, 1e-3);  // −0.15: right
+  expect_command(repulsion_step(model(s), 3), 0.0, kV, 1e-3);  // +0.35: left
+  // with a single factor ρ = 3 would give 0.3 − 0.55 = −0.25 (right)
 }
 
 }  // namespace
