@@ -121,6 +121,18 @@ TEST(Exploration, RwmOneAlwaysGivesOneStepTurns) {
   }
 }
 
+TEST(Exploration, RwmZeroGivesOneStepTurns) {
+  // r = 0 gives k = 0 (modules-and-fsm.md §2.1), so a one-step turn (§5.3: rwm = 0 of the visualisation tool)
+  const ReferenceModel12 obstacle = model(prox_at(7, 0.8));
+  const ReferenceModel12 free_space = model({});
+  RandomStream control(98, StreamKind::Control, 3);
+  for (int trial = 0; trial < 20; ++trial) {
+    ExplorationState st;
+    ASSERT_EQ(exploration_step(st, 0, obstacle, control), kStraight);
+    EXPECT_EQ(turn_length(st, 0, free_space, control, nullptr), 1);
+  }
+}
+
 TEST(Exploration, ObstacleDuringTurnDoesNotRestartIt) {
   const ReferenceModel12 obstacle = model(prox_at(7, 0.5));
   RandomStream control(5, StreamKind::Control, 1), twin(5, StreamKind::Control, 1);

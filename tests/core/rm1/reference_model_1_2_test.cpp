@@ -226,6 +226,19 @@ TEST(ReferenceModel12, NeighboursCountsDistinctSendersOwnIdExcluded) {
   EXPECT_EQ(rm.current_packets().size(), 3u);
 }
 
+TEST(ReferenceModel12, CurrentPacketsAreTheDistinctSendersInIdOrder) {
+  ReferenceModel12 rm = fresh(1);
+  // the reference's map iterates by sender id; the last packet of a sender is its entry
+  update_with_packets(rm, {{7, 20, 0.5}, {3, 25, -0.4}, {7, 40, 0.6}, {5, 10, 1.0}});
+  const auto current = rm.current_packets();
+  ASSERT_EQ(current.size(), 3u);
+  EXPECT_EQ(current[0].sender, 3);
+  EXPECT_EQ(current[1].sender, 5);
+  EXPECT_EQ(current[2].sender, 7);
+  EXPECT_EQ(current[2].range_cm, 40.0);
+  EXPECT_EQ(current[2].bearing, 0.6);
+}
+
 TEST(ReferenceModel12, NeighboursCountsThisTickOnly) {
   ReferenceModel12 rm = fresh(1);
   update_with_packets(rm, {{2, 20, 0.5}, {3, 20, -0.5}});
