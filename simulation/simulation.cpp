@@ -219,41 +219,59 @@ void Simulation::media() {
 }
 
 void Simulation::sense_proximity(int i) {
-  const Pose& pose = poses_[i];
-  const Vec2 c = position(pose);
-  const double nu = options_.sensor_noise;
-  RandomStream& rng = streams_[i].prox;
+  const Vec2 c = position(poses_[i]);
   const double ct = heading_[i].x, st = heading_[i].y;
   const SensorDirections& dirs = sensor_directions();
-  // the statics within reach of any ray; usually none
-  int near[32];
-  int near_count = 0;
-  const auto& boxes = world_.geometry.boxes();
-  const double a = world_.geometry.arena().apothem();
-  const double wall_free = a - epuck::kProxReach;
-  const bool walls_far = length_squared(c) < wall_free * wall_free;
-  for (int b = 0; b < static_cast<int>(boxes.size()) && near_count < 32; ++b) {
-    const StaticBox& box = boxes[b];
-    if (box.is_wall && walls_far) continue;
-    const bool reachable = box.is_wall ? a - dot(c, world_.geometry.arena().normal(box.wall_side)) < epuck::kProxReach
-                                       : box.box.distance(c) < epuck::kProxReach;
-    if (reachable) near[near_count++] = b;
-  }
-  for (int k = 0; k < 8; ++k) {
-    const Vec2 dir = rotate({dirs.c[k], dirs.s[k]}, ct, st);
-    const Vec2 origin = c + dir * epuck::kProxRingRadius;
-    double d = epuck::kProxRayLength + 1;
-    for (int j : close_[i]) {
-      const double t = ray_hits_circle(origin, dir, position(poses_[j]), kR);
-      if (t >= 0 && t < d) d = t;
+  std::array<double, 8> d;
+  d.fill(epuck::kProxRayLength + 1);
+  // neighbours: in the robot frame each ray k runs along u_k from 0.036 to 0.086 m
+  constexpr double r2 = kR * kR;
+  for (int j : close_[i]) {
+    const Vec2 m = position(poses_[j]) - c;
+    const double mx = ct * m.x + st * m.y, my = -st * m.x + ct * m.y;
+    for (int k = 0; k < 8; ++k) {
+      const double along = dirs.c[k] * mx + dirs.s[k] * my;
+      const double perp = dirs.c[k] * my - dirs.s[k] * mx;
+      if (perp * perp >= r2) continue;
+      const double half = std::sqrt(r2 - perp * perp);
+      const double exit = along + half - epuck::kProxRingRadius;
+      if (exit < 0) continue;
+      const double entry = std::max(0.0, along - half - epuck::kProxRingRadius);  // 0: origin inside
+      d[k] = std::min(d[k], entry);
     }
-    for (int n = 0; n < near_count; ++n) {
-      const double t = ray_hits_box(boxes[near[n]], origin, dir, epuck::kProxRayLength);
-      if (t >= 0 && t < d) d = t;
-    }
-    const double noise = nu * (2 * rng.uniform() - 1);
-    readings_[i].proximity[k] = clip01(proximity_response(d) + noise);
   }
+  // walls: the first wall hit from inside is where the ray leaves the dodecagon
+  const Dodecagon& arena = world_.geometry.arena();
+  const double wall_free = arena.apothem() - epuck::kProxReach;
+  if (length_squared(c) >= wall_free * wall_free) {
+    int sides[12];
+    int side_count = 0;
+    for (int side = 0; side < 12; ++side)
+      if (arena.apothem() - dot(c, arena.normal(side)) < epuck::kProxReach) sides[side_count++] = side;
+    for (int k = 0; k < 8 && side_count > 0; ++k) {
+      const Vec2 dir = rotate({dirs.c[k], dirs.s[k]}, ct, st);
+      const Vec2 origin = c + dir * epuck::kProxRingRadius;
+      for (int q = 0; q < side_count; ++q) {
+        const Vec2 n = arena.normal(sides[q]);
+        const double dn = dot(dir, n);
+        if (dn <= 0) continue;
+        const double t = std::max(0.0, (arena.apothem() - dot(origin, n)) / dn);
+        d[k] = std::min(d[k], t);
+      }
+    }
+  }
+  // obstacles within reach, by their exact boxes
+  for (const StaticBox& box : world_.geometry.boxes()) {
+    if (box.is_wall || box.box.distance(c) >= epuck::kProxReach) continue;
+    for (int k = 0; k < 8; ++k) {
+      const Vec2 dir = rotate({dirs.c[k], dirs.s[k]}, ct, st);
+      const double t = ray_hits_box(box, c + dir * epuck::kProxRingRadius, dir, epuck::kProxRayLength);
+      if (t >= 0) d[k] = std::min(d[k], t);
+    }
+  }
+  const double nu = options_.sensor_noise;
+  RandomStream& rng = streams_[i].prox;
+  for (int k = 0; k < 8; ++k) readings_[i].proximity[k] = clip01(proximity_response(d[k]) + nu * (2 * rng.uniform() - 1));
 }
 
 void Simulation::sense_light(int i) {

@@ -8,8 +8,7 @@ void ReferenceModel12::reset(uint8_t own_id) {
   own_id_ = own_id;
   counter_ = 0;
   neighbours_ = 0;
-  buffer_.clear();
-  buffer_.reserve(256);
+  step_sums_.fill({});
   current_.clear();
   current_.reserve(32);
   ground_count_ = 0;
@@ -32,14 +31,13 @@ void ReferenceModel12::update(const RawReadings& r) {
     }
   }
   // the reference map iterates in sender-id order
-  std::sort(current_.begin(), current_.end(), [](const RabPacket& a, const RabPacket& b) { return a.sender < b.sender; });
+  auto by_sender = [](const RabPacket& a, const RabPacket& b) { return a.sender < b.sender; };
+  if (!std::is_sorted(current_.begin(), current_.end(), by_sender)) std::sort(current_.begin(), current_.end(), by_sender);
   neighbours_ = static_cast<int>(current_.size());
-  for (const RabPacket& p : current_) buffer_.push_back({unit(p.bearing) * (1.0 / (1.0 + p.range_cm)), counter_});
-  if (counter_ >= 10) {
-    const uint32_t oldest = counter_ - 10;
-    auto keep = std::find_if(buffer_.begin(), buffer_.end(), [&](const Buffered& b) { return b.stamp >= oldest; });
-    buffer_.erase(buffer_.begin(), keep);  // entries are in stamp order: stale ones form a prefix
-  }
+  // the slot of step c − 11 is overwritten: the buffer keeps stamps c − 10 … c
+  Vec2 sum;
+  for (const RabPacket& p : current_) sum += unit(p.bearing) * (1.0 / (1.0 + p.range_cm));
+  step_sums_[counter_ % kBufferSteps] = sum;
   ++counter_;
 
   // ground: 5-step window of the 3 raw readings
@@ -96,7 +94,7 @@ Vec2 ReferenceModel12::light_vector() const {
 
 Vec2 ReferenceModel12::rab_vector(double alpha) const {
   Vec2 sum;
-  for (const Buffered& b : buffer_) sum += b.weighted;
+  for (const Vec2& v : step_sums_) sum += v;
   return sum * alpha;
 }
 
@@ -115,9 +113,7 @@ PolarVector ReferenceModel12::light() const {
 
 
 PolarVector ReferenceModel12::rab(double alpha) const {
-  Vec2 sum;
-  for (const Buffered& b : buffer_) sum += b.weighted;
-  sum = sum * alpha;
+  const Vec2 sum = rab_vector(alpha);
   return {length(sum), angle_of(sum)};
 }
 

@@ -46,14 +46,12 @@ class ReferenceModel12 {
   std::span<const RabPacket> current_packets() const { return current_; }
 
  private:
-  struct Buffered {
-    Vec2 weighted;  ///< u(bearing) / (1 + range_cm), so rab(α) = α·Σ weighted
-    uint32_t stamp;
-  };
+  static constexpr int kBufferSteps = 11;  ///< this step and the previous 10
   uint8_t own_id_ = 0;
   uint32_t counter_ = 0;
   int neighbours_ = 0;
-  std::vector<Buffered> buffer_;
+  /// per buffered step: Σ u(bearing) / (1 + range_cm) of its packets, so rab(α) = α·Σ of the slots
+  std::array<Vec2, kBufferSteps> step_sums_{};
   std::vector<RabPacket> current_;
   std::array<std::array<double, 3>, 5> ground_window_{};
   int ground_count_ = 0;  ///< steps held, ≤ 5
