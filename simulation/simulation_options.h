@@ -13,7 +13,7 @@ struct SimulationOptions {
   double sensor_noise = 0.05;            ///< U(−ν, ν) on proximity, light, ground (0 = noise-free, for tests)
   double wheel_noise_sd = 0.05;          ///< multiplicative wheel noise (0 = noise-free, for tests)
   // physics: one Box2D step per tick after our speculative contact clamp (docs/performance.md)
-  int clamp_passes = 5;
+  int clamp_passes = 8;
   int velocity_iterations = 4;
   int position_iterations = 2;
   /// predicted overlaps below this (m) are left to the clamp alone; above it Box2D resolves the tick
