@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   register_record(app, action);
   register_score(app, action);
   register_bench(app, action);
+  register_target_runner(app, action);
 
   std::vector<std::string> args = normalise_arguments(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without argv[0]

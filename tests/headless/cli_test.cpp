@@ -161,3 +161,23 @@ TEST(Cli, BenchJsonHasTheDocumentedFields) {
 
 }  // namespace
 }  // namespace automode
+
+namespace automode {
+namespace {
+
+// irace calls: targetRunner CONFIG_ID INSTANCE_ID SEED INSTANCE followed by the candidate's switches
+TEST(Cli, TargetRunnerPrintsTheCostOfOneRun) {
+  auto r = testing::run_cli("target-runner 7 3 5 aac --nstates 1 --s0 0 --rwm0 20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto eval = testing::run_cli("evaluate --task aac --fsm '--nstates 1 --s0 0 --rwm0 20' --seed 5 --runs 1 --format json");
+  auto j = nlohmann::json::parse(eval.out);
+  // AAC is maximised: the cost is −F
+  EXPECT_DOUBLE_EQ(std::stod(r.out), -j["runs"][0]["score"].get<double>());
+  auto spc = testing::run_cli("target-runner 7 3 5 spc --nstates 1 --s0 0 --rwm0 20");
+  auto js = nlohmann::json::parse(
+      testing::run_cli("evaluate --task spc --fsm '--nstates 1 --s0 0 --rwm0 20' --seed 5 --runs 1 --format json").out);
+  EXPECT_DOUBLE_EQ(std::stod(spc.out), js["runs"][0]["score"].get<double>());  // minimised: cost = F
+}
+
+}  // namespace
+}  // namespace automode
