@@ -6,26 +6,10 @@
 #include <vector>
 
 #include "core/util/number_format.h"
+#include "tasks/objectives/final_poses_measure.h"
 #include "tasks/objectives/mean_distance_to_allowed_robot.h"
 
 namespace automode {
-
-namespace {
-
-class AreaPerimeterMeasure final : public ObjectiveMeasure {
- public:
-  AreaPerimeterMeasure(const AreaPerimeterCoverage& def, int robot_count) : def_(def) {
-    last_.reserve(static_cast<size_t>(std::max(robot_count, 0)));
-  }
-  void observe(int, std::span<const Pose> poses) override { last_.assign(poses.begin(), poses.end()); }
-  ObjectiveResult finish() override { return def_.evaluate(last_); }
-
- private:
-  const AreaPerimeterCoverage& def_;
-  std::vector<Pose> last_;
-};
-
-}  // namespace
 
 AreaPerimeterCoverage::AreaPerimeterCoverage(AreaPerimeterCoverageParams params) : params_(std::move(params)) {
   const Dodecagon arena(params_.arena_side);
@@ -41,7 +25,7 @@ AreaPerimeterCoverage::AreaPerimeterCoverage(AreaPerimeterCoverageParams params)
 }
 
 std::unique_ptr<ObjectiveMeasure> AreaPerimeterCoverage::start(int robot_count, int) const {
-  return std::make_unique<AreaPerimeterMeasure>(*this, robot_count);
+  return std::make_unique<FinalPosesMeasure<AreaPerimeterCoverage>>(*this, robot_count);
 }
 
 bool AreaPerimeterCoverage::on_perimeter(Vec2 robot) const {

@@ -6,23 +6,11 @@
 #include <vector>
 
 #include "core/util/number_format.h"
+#include "tasks/objectives/final_poses_measure.h"
 
 namespace automode {
 
 namespace {
-
-class LargestComponentCoverageMeasure final : public ObjectiveMeasure {
- public:
-  LargestComponentCoverageMeasure(const LargestComponentCoverage& def, int robot_count) : def_(def) {
-    last_.reserve(static_cast<size_t>(std::max(robot_count, 0)));
-  }
-  void observe(int, std::span<const Pose> poses) override { last_.assign(poses.begin(), poses.end()); }
-  ObjectiveResult finish() override { return {def_.evaluate(last_), {}}; }
-
- private:
-  const LargestComponentCoverage& def_;
-  std::vector<Pose> last_;
-};
 
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -35,7 +23,7 @@ LargestComponentCoverage::LargestComponentCoverage(LargestComponentCoverageParam
     : params_(params), arena_(params.arena_side) {}
 
 std::unique_ptr<ObjectiveMeasure> LargestComponentCoverage::start(int robot_count, int) const {
-  return std::make_unique<LargestComponentCoverageMeasure>(*this, robot_count);
+  return std::make_unique<FinalPosesMeasure<LargestComponentCoverage>>(*this, robot_count);
 }
 
 bool LargestComponentCoverage::inside_clip(Vec2 p) const {

@@ -4,25 +4,9 @@
 #include <cmath>
 
 #include "core/util/number_format.h"
+#include "tasks/objectives/final_poses_measure.h"
 
 namespace automode {
-
-namespace {
-
-class MeanDistanceMeasure final : public ObjectiveMeasure {
- public:
-  MeanDistanceMeasure(const MeanDistanceToAllowedRobot& def, int robot_count) : def_(def) {
-    last_.reserve(static_cast<size_t>(std::max(robot_count, 0)));
-  }
-  void observe(int, std::span<const Pose> poses) override { last_.assign(poses.begin(), poses.end()); }
-  ObjectiveResult finish() override { return def_.evaluate(last_); }
-
- private:
-  const MeanDistanceToAllowedRobot& def_;
-  std::vector<Pose> last_;
-};
-
-}  // namespace
 
 double mean_nearest_distance(const PointSet& points, std::span<const Vec2> robots) {
   const size_t n = points.size();
@@ -55,7 +39,7 @@ MeanDistanceToAllowedRobot::MeanDistanceToAllowedRobot(MeanDistanceToAllowedRobo
 }
 
 std::unique_ptr<ObjectiveMeasure> MeanDistanceToAllowedRobot::start(int robot_count, int) const {
-  return std::make_unique<MeanDistanceMeasure>(*this, robot_count);
+  return std::make_unique<FinalPosesMeasure<MeanDistanceToAllowedRobot>>(*this, robot_count);
 }
 
 bool MeanDistanceToAllowedRobot::allowed(Vec2 robot) const {
