@@ -10,7 +10,9 @@
 namespace automode::cli {
 
 void register_target_runner(CLI::App& app, Action& action) {
-  auto* c = app.add_subcommand(
+  auto* irace = app.add_subcommand("irace", "run the studio's engine under real irace");
+  irace->require_subcommand(1);
+  auto* c = irace->add_subcommand(
       "target-runner",
       "irace's targetRunner: CONFIG_ID INSTANCE_ID SEED INSTANCE [BOUND] followed by the candidate's FSM tokens; prints the cost");
   struct Args {

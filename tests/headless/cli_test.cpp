@@ -140,7 +140,7 @@ TEST(Cli, TasksAndModules) {
 
 TEST(Cli, EveryCommandHasHelp) {
   for (const char* c : {"", "evaluate", "fsm", "fsm check", "fsm dot", "fsm svg", "modules", "tasks", "tasks list",
-                        "tasks show", "tasks check", "record", "score", "bench"}) {
+                        "tasks show", "tasks check", "record", "score", "bench", "irace", "irace target-runner"}) {
     auto r = run_cli(std::string(c) + " --help");
     EXPECT_EQ(r.exit_code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
@@ -165,15 +165,15 @@ TEST(Cli, BenchJsonHasTheDocumentedFields) {
 namespace automode {
 namespace {
 
-// irace calls: targetRunner CONFIG_ID INSTANCE_ID SEED INSTANCE followed by the candidate's switches
+// irace calls (design-methods.md §9): targetRunner CONFIG_ID INSTANCE_ID SEED INSTANCE followed by the candidate's switches
 TEST(Cli, TargetRunnerPrintsTheCostOfOneRun) {
-  auto r = testing::run_cli("target-runner 7 3 5 aac --nstates 1 --s0 0 --rwm0 20");
+  auto r = testing::run_cli("irace target-runner 7 3 5 aac --nstates 1 --s0 0 --rwm0 20");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto eval = testing::run_cli("evaluate --task aac --fsm '--nstates 1 --s0 0 --rwm0 20' --seed 5 --runs 1 --format json");
   auto j = nlohmann::json::parse(eval.out);
   // AAC is maximised: the cost is −F
   EXPECT_DOUBLE_EQ(std::stod(r.out), -j["runs"][0]["score"].get<double>());
-  auto spc = testing::run_cli("target-runner 7 3 5 spc --nstates 1 --s0 0 --rwm0 20");
+  auto spc = testing::run_cli("irace target-runner 7 3 5 spc --nstates 1 --s0 0 --rwm0 20");
   auto js = nlohmann::json::parse(
       testing::run_cli("evaluate --task spc --fsm '--nstates 1 --s0 0 --rwm0 20' --seed 5 --runs 1 --format json").out);
   EXPECT_DOUBLE_EQ(std::stod(spc.out), js["runs"][0]["score"].get<double>());  // minimised: cost = F
