@@ -51,13 +51,16 @@ class IraceModel {
  public:
   explicit IraceModel(ParameterSpace space, IraceModelOptions options = {});
 
+  /// the space the model samples (a copy of the one given)
   const ParameterSpace& space() const { return space_; }
   const IraceModelOptions& options() const { return options_; }
 
   /// Replaces the elites, best first. A modelled id keeps its entries; a new id copies its parent's
   /// (§6.3), or gets the initial entries (§6.2) when the parent has none; other ids are dropped.
   void set_elites(std::vector<ModelElite> ranked);
+  /// the current elites, best first
   std::span<const ModelElite> elites() const { return elites_; }
+  /// whether `id` is a modelled elite
   bool has_entries(int64_t id) const { return find(id) >= 0; }
   /// entry of elite `id` for parameter `index`; the id must be modelled
   const ModelEntry& entry(int64_t id, int index) const;
@@ -72,6 +75,7 @@ class IraceModel {
   ModelSample sample_from(int64_t parent, RandomStream& rng) const;
   /// a parent by weight, then a candidate from it
   ModelSample sample(RandomStream& rng) const;
+  /// `count` candidates, each from a parent chosen by weight
   std::vector<ModelSample> sample(int count, RandomStream& rng) const;
 
   /// §6.5: the model ids to restart, one per candidate of a similar pair among elites ∪ fresh

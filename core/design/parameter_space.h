@@ -51,6 +51,7 @@ struct SpaceParameter {
   std::optional<DependentBound> upper_from;  ///< dependent domain (N_ixj ∈ [0, NumStates − 2])
   ActivityCondition condition;
 
+  /// integer or real
   bool numerical() const { return type != SpaceParameterType::Categorical; }
 };
 
@@ -66,8 +67,11 @@ class ParameterSpace {
   /// modules, ids and ranges from the module registry.
   static ParameterSpace pfsm(int max_states = kMaxStates, int max_edges = kMaxEdges);
 
+  /// number of parameters, fixed ones included
   int size() const { return static_cast<int>(parameters_.size()); }
+  /// parameter `index` of the table order
   const SpaceParameter& parameter(int index) const { return parameters_[static_cast<size_t>(index)]; }
+  /// all parameters, in table order
   std::span<const SpaceParameter> parameters() const { return parameters_; }
   /// parameter indices in dependency order (§8: NumStates → S → RWM/ATT/REP → NumConnections → N → C → P/B/W/BI/WI)
   std::span<const int> sampling_order() const { return order_; }
@@ -78,6 +82,7 @@ class ParameterSpace {
 
   /// true for the space built by pfsm()
   bool is_pfsm() const { return !roles_.empty(); }
+  /// S and E of the PFSM space (0 for other spaces)
   int max_states() const { return max_states_; }
   int max_edges() const { return max_edges_; }
 
@@ -92,6 +97,7 @@ class ParameterSpace {
   std::pair<double, double> bounds(int index, const Configuration& config) const;
   /// everything wrong with `config`: wrong size, active without value, inactive with value, out of domain
   std::vector<std::string> validate(const Configuration& config) const;
+  /// validate() finds nothing
   bool contains(const Configuration& config) const { return validate(config).empty(); }
 
   /// §6.1: one configuration drawn uniformly, parameter by parameter in dependency order

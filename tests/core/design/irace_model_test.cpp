@@ -272,6 +272,23 @@ TEST(IraceModel, RestartIdsFindSimilarPairs) {
   EXPECT_TRUE(model.restart_ids(fresh).empty());
 }
 
+TEST(IraceModel, ConvergedModelTriggersRestartAndRestartWidens) {
+  const auto space = ParameterSpace::pfsm();
+  RandomStream rng(17, StreamKind::Pseudo, 0);
+  IraceModel model(space);
+  model.set_elites({elite(1, space.sample_uniform(rng)), elite(2, space.sample_uniform(rng))});
+  for (int j = 2; j <= 4; ++j) model.update(j, 4, 1000, 1);  // d = 1: sd ← sd/1000
+  const auto fresh = model.sample(1022, rng);
+  const auto ids = model.restart_ids(fresh);
+  ASSERT_FALSE(ids.empty());
+  const int ns = *space.find("NumStates");
+  const double before = model.entry(ids.front(), ns).sd;
+  model.soft_restart(ids, 1022);
+  EXPECT_NEAR(model.entry(ids.front(), ns).sd, std::min(before * std::pow(1022.0, 2.0 / 133), 1.5 * std::pow(1.0 / 1022, 1.0 / 133)),
+              1e-12);
+  EXPECT_GT(model.entry(ids.front(), ns).sd, before);
+}
+
 TEST(IraceModel, SamplingIsDeterministic) {
   IraceModel model(ParameterSpace::pfsm());
   RandomStream seed_rng(3, StreamKind::Pseudo, 0);
