@@ -17,6 +17,7 @@ void register_record(CLI::App& app, Action& action);
 void register_score(CLI::App& app, Action& action);
 void register_bench(CLI::App& app, Action& action);
 void register_target_runner(CLI::App& app, Action& action);
+void register_design(CLI::App& app, Action& action);
 /// the embedded default job run by `automode` with no command
 int run_main_job();
 

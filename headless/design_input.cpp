@@ -1,13 +1,16 @@
 #include "headless/design_input.h"
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/fsm/fsm_reader.h"
+#include "core/design/run_request.h"
 #include "core/fsm/fsm_writer.h"
 #include "core/util/number_format.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "tasks/task_catalog.h"
+#include "tasks/task_file.h"
 
 namespace automode::cli {
 
@@ -31,6 +34,7 @@ std::vector<std::string> normalise_arguments(int argc, char** argv) {
 }
 
 void add_design_options(CLI::App* c, DesignInput& in) {
+  c->add_option("--design", in.design_file, "a design.json written by `automode design` (its best design)");
   c->add_option("--fsm", in.fsm, "the FSM string (one argument), canonical or paper dialect");
   c->add_option("--fsm-file", in.fsm_file, "a file holding the FSM string");
   c->add_option("--weights", in.weights, "EvoStick network: 50 weights (one argument)");
@@ -40,32 +44,43 @@ void add_design_options(CLI::App* c, DesignInput& in) {
 }
 
 namespace {
-Design weights_from_text(const std::string& text, const std::string& source) {
-  std::string cleaned = text;
-  for (char& ch : cleaned)
+Design weights_from_text(std::string text, const std::string& source) {
+  for (char& ch : text)
     if (ch == ',' || ch == '[' || ch == ']') ch = ' ';
-  std::istringstream in(cleaned);
-  EvoWeights w{};
-  std::string token;
-  int count = 0;
-  while (in >> token) {
-    auto v = parse_real(token);
-    if (!v) throw UsageError(source + ": weight " + std::to_string(count + 1) + " '" + token + "': expected a number");
-    if (count >= kEvoWeights) throw UsageError(source + ": expected " + std::to_string(kEvoWeights) + " weights, got more");
-    if (*v < -kEvoWeightLimit || *v > kEvoWeightLimit)
-      throw UsageError(source + ": weight " + std::to_string(count + 1) + " = " + token + ": expected a value in [-5, 5]");
-    w[count++] = *v;
-  }
-  if (count != kEvoWeights)
-    throw UsageError(source + ": expected " + std::to_string(kEvoWeights) + " weights, got " + std::to_string(count));
-  return Design::from_weights(w);
+  auto d = parse_design(std::string(kWeightsPrefix) + text);
+  if (!d) throw UsageError(source + ": " + d.error().message);
+  return *d;
 }
 }  // namespace
 
 LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm) {
-  const int given = !in.fsm.empty() + !in.fsm_file.empty() + !in.weights.empty() + !in.weights_file.empty();
-  if (given > 1) throw UsageError("give one design: --fsm, --fsm-file, --weights or --weights-file");
+  const int given = !in.fsm.empty() + !in.fsm_file.empty() + !in.weights.empty() + !in.weights_file.empty() +
+                    !in.design_file.empty();
+  if (given > 1) throw UsageError("give one design: --design, --fsm, --fsm-file, --weights or --weights-file");
   LoadedDesign out;
+  if (!in.design_file.empty()) {
+    const nlohmann::json j = nlohmann::json::parse(read_file(in.design_file), nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("best") || !j["best"].is_object())
+      throw UsageError(in.design_file + ": expected a design.json with a \"best\" object");
+    const auto& best = j["best"];
+    if (best.contains("fsm") && best["fsm"].is_string()) {
+      DesignInput fsm_only;
+      fsm_only.fsm = best["fsm"].get<std::string>();
+      LoadedDesign d = load_design(fsm_only);
+      return d;
+    }
+    if (best.contains("weights") && best["weights"].is_array()) {
+      std::string text;
+      for (const auto& w : best["weights"]) {
+        if (!w.is_number()) throw UsageError(in.design_file + ": best.weights: expected numbers");
+        text += format_shortest(w.get<double>()) + " ";
+      }
+      out.design = weights_from_text(text, in.design_file + ": best.weights");
+      out.text = text;
+      return out;
+    }
+    throw UsageError(in.design_file + ": best: expected \"fsm\" or \"weights\"");
+  }
   if (!in.weights.empty() || !in.weights_file.empty()) {
     const std::string text = in.weights.empty() ? read_file(in.weights_file) : in.weights;
     out.design = weights_from_text(text, in.weights.empty() ? in.weights_file : "--weights");
@@ -94,6 +109,16 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
   out.text = write_fsm(read->fsm);
   out.warnings = read->warnings;
   return out;
+}
+
+std::optional<TaskDefinition> task_of_design_file(const std::string& design_file) {
+  if (design_file.empty()) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(read_file(design_file), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("task_file"))
+    throw UsageError(design_file + ": expected a design.json with its task_file");
+  auto task = parse_task_json(j["task_file"].dump(), design_file + ": task_file");
+  if (!task) throw UsageError(task.error().message);
+  return std::move(*task);
 }
 
 TaskDefinition load_task(const std::string& name) {

@@ -1,6 +1,7 @@
 #pragma once
 /// How a command receives its design and task: `--fsm STRING`, `--fsm-file F`, the FSM as the
 /// remaining tokens (as automode_main and irace pass it), or EvoStick weights.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace automode::cli {
 std::vector<std::string> normalise_arguments(int argc, char** argv);
 
 struct DesignInput {
+  std::string design_file;  ///< a design.json written by `automode design`
   std::string fsm;
   std::string fsm_file;
   std::string weights;
@@ -36,6 +38,9 @@ struct LoadedDesign {
 /// Reads the design; throws UsageError naming the token or file. `fallback_fsm` is used when no
 /// design option was given (empty: an error).
 LoadedDesign load_design(const DesignInput& input, const std::string& fallback_fsm = "");
+
+/// The task stored in a design.json (its task_file), or nothing when `design_file` is empty.
+std::optional<TaskDefinition> task_of_design_file(const std::string& design_file);
 
 /// Reads a task by built-in id (case-insensitive) or file path; throws UsageError.
 TaskDefinition load_task(const std::string& name_or_file);

@@ -7,6 +7,7 @@
 #include "core/fsm/compiled_pfsm.h"
 #include "core/fsm/pfsm.h"
 #include "core/neural/evostick_network.h"
+#include "core/util/expected.h"
 
 namespace automode {
 
@@ -26,5 +27,8 @@ struct Design {
   static Design from_weights(const EvoWeights& weights);
   static Design from_function(ControllerFunction function);
 };
+
+/// A design from its text form: a canonical FSM string, or "weights:" + 50 numbers in [−5, 5].
+Expected<Design> parse_design(const std::string& text);
 
 }  // namespace automode

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <sstream>
 
@@ -25,6 +26,7 @@ std::string lower(std::string s) {
 struct BuiltinTask {
   std::string id;  // lower case
   Expected<TaskDefinition> task;
+  std::string_view text;
 };
 
 // parsed once, read-only afterwards
@@ -35,7 +37,7 @@ const std::vector<BuiltinTask>& builtins() {
     for (const EmbeddedFile& f : embedded_task_files()) {
       Expected<TaskDefinition> t = parse_task_json(f.text, "builtin:" + std::string(f.name));
       std::string id = t ? lower(t->id) : lower(std::string(f.name.substr(0, f.name.rfind('.'))));
-      out.push_back({std::move(id), std::move(t)});
+      out.push_back({std::move(id), std::move(t), f.text});
     }
     auto rank = [&](const std::string& id) {
       auto it = std::find(order.begin(), order.end(), id);
@@ -62,6 +64,17 @@ std::string floor_name(double luminance) {
 }
 
 }  // namespace
+
+Expected<std::string> find_task_text(const std::string& name_or_file) {
+  const std::string key = lower(name_or_file);
+  for (const BuiltinTask& b : builtins())
+    if (b.id == key) return std::string(b.text);
+  std::ifstream in(name_or_file, std::ios::binary);
+  if (!in) return Error{"unknown task \"" + name_or_file + "\": neither a built-in id nor a readable task file"};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 std::vector<std::string> builtin_task_ids() {
   std::vector<std::string> ids;

@@ -16,6 +16,10 @@ std::vector<std::string> builtin_task_ids();
 /// known ids.
 Expected<TaskDefinition> find_task(const std::string& name_or_file);
 
+/// The JSON text behind find_task(name_or_file): the embedded file or the file's content, so a
+/// design can store exactly the task it ran on.
+Expected<std::string> find_task_text(const std::string& name_or_file);
+
 /// Human-readable summary of a task (for `automode tasks show`).
 std::string describe_task(const TaskDefinition& task);
 

@@ -20,6 +20,7 @@ enum class StreamKind : uint64_t {
   EvoGround = 9,
   Pseudo = 10,
   Measure = 11,
+  Design = 12,  ///< optimiser randomness: instance seeds, sampling, evolution
 };
 
 /// SplitMix64 step: advances `state` and returns the next output.

@@ -1,0 +1,160 @@
+#include "core/design/race.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_set>
+
+#include "core/statistics/friedman.h"
+#include "core/statistics/two_candidate_test.h"
+
+namespace automode {
+
+namespace {
+
+struct Entry {
+  RaceCandidate candidate;
+  std::vector<double> costs;  ///< one per race task
+  bool alive = true;
+};
+
+// rank sums of the alive over all rows, with the costs matrix they came from
+struct Standing {
+  std::vector<int> alive;  ///< indices into entries
+  std::vector<double> rank_sums;
+  FriedmanResult friedman;
+};
+
+Standing standing(const std::vector<Entry>& entries, int rows) {
+  Standing s;
+  for (int i = 0; i < static_cast<int>(entries.size()); ++i)
+    if (entries[i].alive) s.alive.push_back(i);
+  std::vector<std::vector<double>> matrix(rows, std::vector<double>(s.alive.size()));
+  for (int r = 0; r < rows; ++r)
+    for (size_t c = 0; c < s.alive.size(); ++c) matrix[r][c] = entries[s.alive[c]].costs[r];
+  s.friedman = friedman_test(matrix);
+  s.rank_sums = s.friedman.rank_sums;
+  return s;
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+std::vector<double> elite_weights(int e) {
+  std::vector<double> w;
+  const double total = e * (e + 1) / 2.0;
+  for (int r = 1; r <= e; ++r) w.push_back((e - r + 1) / total);
+  return w;
+}
+
+RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSettings& settings,
+                    InstanceList& instances, RunEvaluator& evaluator,
+                    const std::function<void(const RaceStep&)>& on_step) {
+  std::vector<Entry> entries;
+  for (const auto& c : candidates) entries.push_back({c, {}, true});
+  RaceResult result;
+  auto alive_count = [&] {
+    return static_cast<int>(std::count_if(entries.begin(), entries.end(), [](const Entry& e) { return e.alive; }));
+  };
+
+  int t = 0;
+  while (true) {
+    const int alive = alive_count();
+    // stop checks before running task t + 1 (non-elitist irace)
+    if (alive <= settings.min_survival) { result.stop_reason = "survivors"; break; }
+    if (t + 1 > settings.first_test && result.runs_used + alive > settings.budget) { result.stop_reason = "budget"; break; }
+
+    // the first tests' instances have no test between them: dispatch them as one batch
+    const int tasks_now = t == 0 ? settings.first_test : 1;
+    std::vector<RunRequest> batch;
+    std::vector<std::pair<int, int>> where;  // (entry, task)
+    std::vector<RaceStep> steps;
+    for (int k = 0; k < tasks_now; ++k) {
+      RaceStep step;
+      step.iteration = settings.iteration;
+      step.task = t + 1 + k;
+      step.instance = instances.take();
+      step.seed = instances.seed(step.instance);
+      step.alive_before = alive;
+      for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
+        if (!entries[i].alive) continue;
+        batch.push_back({entries[i].candidate.id, entries[i].candidate.design, step.seed, settings.iteration,
+                         step.instance, "race"});
+        where.emplace_back(i, step.task);
+      }
+      steps.push_back(step);
+    }
+    const std::vector<RunOutcome> outcomes = evaluator.run(batch);
+    result.runs_used += static_cast<long>(batch.size());
+    for (size_t b = 0; b < outcomes.size(); ++b) {
+      Entry& e = entries[where[b].first];
+      e.costs.push_back(outcomes[b].failed ? std::numeric_limits<double>::infinity() : outcomes[b].cost);
+    }
+    // a failed run (cost +∞) removes its candidate, as irace does
+    for (Entry& e : entries)
+      if (e.alive && std::any_of(e.costs.begin(), e.costs.end(), [](double c) { return std::isinf(c); })) e.alive = false;
+
+    for (size_t k = 0; k < steps.size(); ++k) {
+      RaceStep& step = steps[k];
+      t = step.task;
+      const bool last_of_batch = k + 1 == steps.size();
+      if (last_of_batch && t >= settings.first_test && t % settings.each_test == 0 && alive_count() > 1) {
+        step.tested = true;
+        Standing s = standing(entries, t);
+        if (s.alive.size() == 2) {
+          double p = std::numeric_limits<double>::quiet_NaN();
+          const auto& a = entries[s.alive[0]].costs;
+          const auto& b = entries[s.alive[1]].costs;
+          const PairVerdict v = two_candidate_test(a, b, settings.alpha, &p);
+          step.test = std::isnan(p) ? "dominance" : "wilcoxon";
+          step.p_value = p;
+          if (v == PairVerdict::DropFirst) { entries[s.alive[0]].alive = false; step.eliminated.push_back(entries[s.alive[0]].candidate.id); }
+          if (v == PairVerdict::DropSecond) { entries[s.alive[1]].alive = false; step.eliminated.push_back(entries[s.alive[1]].candidate.id); }
+        } else {
+          step.test = "friedman";
+          step.statistic = s.friedman.statistic;
+          step.p_value = s.friedman.p_value;
+          if (s.friedman.defined && s.friedman.p_value < settings.alpha) {
+            const ConoverResult keep = conover_keep(s.friedman, t, settings.alpha);
+            for (size_t c = 0; c < s.alive.size(); ++c)
+              if (!keep.keep[c]) {
+                entries[s.alive[c]].alive = false;
+                step.eliminated.push_back(entries[s.alive[c]].candidate.id);
+              }
+          }
+        }
+      }
+      Standing now = standing(entries, t);
+      if (!now.alive.empty()) {
+        const int best = now.alive[now.friedman.best];
+        step.best = entries[best].candidate.id;
+        step.best_mean_cost = mean(entries[best].costs);
+      }
+      step.runs_used = result.runs_used;
+      if (on_step) on_step(step);
+    }
+  }
+
+  // final ranking: rank sums over the common rows (non-elitist: every alive has all rows)
+  result.tasks = t;
+  if (t > 0 && alive_count() > 0) {
+    Standing s = standing(entries, t);
+    std::vector<size_t> order(s.alive.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return s.rank_sums[a] < s.rank_sums[b]; });
+    std::unordered_set<std::string> seen;
+    for (size_t o : order) {
+      const Entry& e = entries[s.alive[o]];
+      result.ranking.push_back(e.candidate.id);
+      result.mean_costs.push_back(mean(e.costs));
+      if (static_cast<int>(result.elites.size()) < settings.min_survival && seen.insert(e.candidate.design).second)
+        result.elites.push_back(e.candidate.id);
+    }
+  }
+  return result;
+}
+
+}  // namespace automode

@@ -1,0 +1,176 @@
+#include "core/design/run_ledger.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/util/number_format.h"
+
+namespace automode {
+
+namespace {
+
+// splits one CSV row; the design (last column) is quoted and may hold spaces
+bool split_row(const std::string& line, std::vector<std::string>& fields) {
+  fields.clear();
+  std::string cur;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"') quoted = false;
+      else cur += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  fields.push_back(cur);
+  return !quoted;
+}
+
+std::string join_flags(const std::vector<std::string>& flags) {
+  std::string s;
+  for (const auto& f : flags) s += (s.empty() ? "" : ";") + f;
+  return s;
+}
+
+double parse_cost(const std::string& s) {
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  auto v = parse_real(s);
+  return v ? *v : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+Expected<std::unique_ptr<LedgerEvaluator>> LedgerEvaluator::open(const std::string& path, RunEvaluator& inner,
+                                                                 const std::string& method, const std::string& version) {
+  Replay cache;
+  long keep_bytes = 0;
+  bool exists = false;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (in) {
+      exists = true;
+      std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      size_t pos = 0;
+      int line_no = 0;
+      std::vector<std::string> f;
+      while (pos < content.size()) {
+        const size_t nl = content.find('\n', pos);
+        if (nl == std::string::npos) break;  // torn last line: dropped below
+        const std::string line = content.substr(pos, nl - pos);
+        ++line_no;
+        if (line_no == 1) {
+          if (line != kLedgerHeader) return Error{path + ":1: not a run ledger (expected the header " + std::string(kLedgerHeader) + ")"};
+        } else {
+          if (!split_row(line, f) || f.size() != 13)
+            return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: expected 13 fields"};
+          auto seed = parse_integral(f[6]);
+          auto score = parse_real(f[7]);
+          const double cost = parse_cost(f[8]);
+          if (!seed || (!score && f[7] != "nan") || (std::isnan(cost) && f[8] != "nan"))
+            return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: bad seed, score or cost"};
+          RunOutcome o;
+          o.score = score ? *score : std::numeric_limits<double>::quiet_NaN();
+          o.cost = cost;
+          o.failed = std::isinf(cost) && cost > 0;
+          std::stringstream flags(f[9]);
+          for (std::string flag; std::getline(flags, flag, ';');)
+            if (!flag.empty()) o.flags.push_back(flag);
+          auto wall = parse_real(f[10]);
+          o.wall_ms = wall ? *wall : 0;
+          cache[std::make_pair(f[12], static_cast<uint64_t>(*seed))].push_back(o);
+        }
+        pos = nl + 1;
+        keep_bytes = static_cast<long>(pos);
+      }
+    }
+  }
+  if (exists && ::truncate(path.c_str(), keep_bytes) != 0)
+    return Error{path + ": cannot truncate the torn last row: " + std::strerror(errno)};
+  std::FILE* file = std::fopen(path.c_str(), "ab");
+  if (!file) return Error{path + ": cannot write: " + std::strerror(errno)};
+  if (keep_bytes == 0) {
+    std::fprintf(file, "%s\n", kLedgerHeader);
+    std::fflush(file);
+  }
+  return std::unique_ptr<LedgerEvaluator>(new LedgerEvaluator(file, inner, method, version, std::move(cache)));
+}
+
+LedgerEvaluator::LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::string method, std::string version,
+                                 Replay replay)
+    : file_(file),
+      inner_(inner),
+      method_(std::move(method)),
+      version_(std::move(version)),
+      replay_(std::move(replay)),
+      last_sync_(std::chrono::steady_clock::now()) {}
+
+LedgerEvaluator::~LedgerEvaluator() {
+  std::fflush(file_);
+  ::fsync(::fileno(file_));
+  std::fclose(file_);
+}
+
+void LedgerEvaluator::append(const RunRequest& r, const RunOutcome& o) {
+  const std::string cost = std::isinf(o.cost) ? "inf" : format_shortest(o.cost);
+  std::fprintf(file_, "%ld,%s,%d,%s,%d,%lld,%llu,%s,%s,%s,%s,%s,\"%s\"\n", ++rows_, method_.c_str(), r.iteration,
+               r.phase.c_str(), r.instance, static_cast<long long>(r.candidate),
+               static_cast<unsigned long long>(r.seed), o.failed ? "nan" : format_shortest(o.score).c_str(),
+               cost.c_str(), join_flags(o.flags).c_str(), format_shortest(std::round(o.wall_ms * 1000) / 1000).c_str(),
+               version_.c_str(), r.design.c_str());
+}
+
+std::vector<RunOutcome> LedgerEvaluator::run(std::span<const RunRequest> batch, const RunDone& on_done) {
+  std::vector<RunOutcome> out(batch.size());
+  std::vector<RunRequest> todo;
+  std::vector<size_t> todo_index;
+  for (size_t k = 0; k < batch.size(); ++k) {
+    // each row of the interrupted session answers one request; duplicates are simulated again
+    auto it = replay_.find({batch[k].design, batch[k].seed});
+    if (it != replay_.end() && !it->second.empty()) {
+      out[k] = it->second.back();
+      it->second.pop_back();
+      ++replayed_;
+      if (on_done) on_done(k, out[k]);
+    } else {
+      todo.push_back(batch[k]);
+      todo_index.push_back(k);
+    }
+  }
+  if (!todo.empty()) {
+    // every run is in the ledger as soon as it finishes: the checkpoint loses only runs in flight
+    const auto fresh = inner_.run(todo, [&](size_t t, const RunOutcome& o) {
+      append(todo[t], o);
+      simulated_ms_ += o.wall_ms;
+      sync_if_due();
+      if (on_done) on_done(todo_index[t], o);
+    });
+    for (size_t t = 0; t < todo.size(); ++t) out[todo_index[t]] = fresh[t];
+  }
+  runs_ += static_cast<long>(batch.size());
+  std::fflush(file_);
+  return out;
+}
+
+void LedgerEvaluator::sync_if_due() {
+  std::fflush(file_);
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_sync_ > std::chrono::seconds(10)) {
+    ::fsync(::fileno(file_));
+    last_sync_ = now;
+  }
+}
+
+}  // namespace automode

@@ -1,0 +1,52 @@
+#pragma once
+/// The run ledger of a design (design-methods.md §1.1): every simulation, appended as it finishes to
+/// DIR/evaluations.csv. It is also the checkpoint: on resume the optimiser starts again from its
+/// seed and every run already in the ledger is answered from it instead of being simulated, so a
+/// resumed design is identical to an uninterrupted one whatever moment it was killed at.
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "core/design/run_request.h"
+#include "core/util/expected.h"
+
+namespace automode {
+
+/// Fixed columns of evaluations.csv.
+inline constexpr const char* kLedgerHeader =
+    "run,method,iteration,phase,instance,candidate,seed,score,cost,flags,wall_ms,version,design";
+
+class LedgerEvaluator : public RunEvaluator {
+ public:
+  /// Opens (or creates) the ledger at `path`; existing complete rows become the replay cache. A
+  /// torn last line (a kill during a write) is dropped; any other malformed row is an error.
+  static Expected<std::unique_ptr<LedgerEvaluator>> open(const std::string& path, RunEvaluator& inner,
+                                                         const std::string& method, const std::string& version);
+  using Replay = std::map<std::pair<std::string, uint64_t>, std::vector<RunOutcome>>;
+  ~LedgerEvaluator() override;
+
+  using RunEvaluator::run;
+  std::vector<RunOutcome> run(std::span<const RunRequest> batch, const RunDone& on_done) override;
+  long runs() const { return runs_; }              ///< runs requested so far (budget counter)
+  long replayed() const { return replayed_; }      ///< of which answered from the ledger
+  long simulated() const { return runs_ - replayed_; }
+  double simulated_ms() const { return simulated_ms_; }
+
+ private:
+  LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::string method, std::string version, Replay replay);
+  void append(const RunRequest& r, const RunOutcome& o);
+  void sync_if_due();
+
+  std::FILE* file_;
+  RunEvaluator& inner_;
+  std::string method_, version_;
+  Replay replay_;  ///< rows of the interrupted session not yet consumed, per (design, seed)
+  long runs_ = 0, replayed_ = 0, rows_ = 0;
+  double simulated_ms_ = 0;
+  std::chrono::steady_clock::time_point last_sync_;
+};
+
+}  // namespace automode

@@ -1,0 +1,31 @@
+#pragma once
+/// The live display of a design: simulations done/total, rate, ETA, iteration or generation,
+/// candidates alive, best so far; a redrawn line on a terminal, plain lines otherwise.
+#include <chrono>
+#include <mutex>
+#include <string>
+
+#include "core/design/design_job.h"
+
+namespace automode::cli {
+
+class DesignProgressDisplay {
+ public:
+  DesignProgressDisplay(std::string label, bool maximise, bool generations);
+  /// after every finished run and race step
+  void update(const DesignProgress& p);
+  void finish();
+
+ private:
+  void draw(bool force);
+  std::string label_;
+  bool maximise_;
+  bool generations_;
+  bool tty_;
+  std::mutex mutex_;
+  DesignProgress last_;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+  int last_decile_ = -1;
+};
+
+}  // namespace automode::cli
