@@ -84,6 +84,17 @@ std::vector<std::string> builtin_task_ids() {
 
 Expected<TaskDefinition> find_task(const std::string& name_or_file) {
   const std::string key = lower(name_or_file);
+  // a built-in whose file is named after the id needs no parse of the others (fast start-up for
+  // irace's one-run-per-process target runner)
+  for (const EmbeddedFile& f : embedded_task_files()) {
+    if (lower(std::string(f.name)) != key + ".json") continue;
+    Expected<TaskDefinition> t = parse_task_json(f.text, "builtin:" + std::string(f.name));
+    if (t && lower(t->id) == key) return t;
+  }
+  if (key.find('/') != std::string::npos || (key.size() > 5 && key.substr(key.size() - 5) == ".json")) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(name_or_file, ec)) return load_task_file(name_or_file);
+  }
   for (const BuiltinTask& b : builtins())
     if (b.id == key) return b.task;
   std::error_code ec;

@@ -27,7 +27,7 @@ void write_scenario(const std::string& dir, const std::string& task_name, long b
   const std::string binary = std::filesystem::canonical("/proc/self/exe").string();
   write_file_atomically(abs + "/task.json", *text);
   write_file_atomically(abs + "/parameters.txt", ParameterSpace::pfsm().irace_parameters_file());
-  write_file_atomically(abs + "/instances.txt", abs + "/task.json\n");
+  write_file_atomically(abs + "/instances.txt", "task.json\n");
   write_file_atomically(abs + "/target-runner",
                         "#!/bin/sh\n# irace calls: CONFIG_ID INSTANCE_ID SEED INSTANCE [BOUND] switches…; prints the cost\n"
                         "exec \"" + binary + "\" irace target-runner \"$@\" 2>>\"" + abs + "/target-runner.log\"\n");
@@ -37,6 +37,7 @@ void write_scenario(const std::string& dir, const std::string& task_name, long b
   write_file_atomically(abs + "/scenario.txt",
                         "## irace scenario for the AutoMoDe Studio engine: a Chocolate design by real irace\n"
                         "parameterFile = \"" + abs + "/parameters.txt\"\n"
+                        "trainInstancesDir = \"" + abs + "\"\n"
                         "trainInstancesFile = \"" + abs + "/instances.txt\"\n"
                         "targetRunner = \"" + abs + "/target-runner\"\n"
                         "execDir = \"" + abs + "\"\n"
