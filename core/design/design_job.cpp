@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -105,21 +106,25 @@ class CountingEvaluator final : public RunEvaluator {
   CountingEvaluator(RunEvaluator& inner, LogWriter& log) : inner_(inner), log_(log) {}
   using RunEvaluator::run;
   std::vector<RunOutcome> run(std::span<const RunRequest> batch, const RunDone& on_done) override {
+    const auto start = std::chrono::steady_clock::now();
     auto out = inner_.run(batch, [&](size_t k, const RunOutcome& o) {
       log_.set_runs(++live_);
       if (on_done) on_done(k, o);
     });
     runs_ += static_cast<long>(batch.size());
     live_ = runs_;
+    in_runs_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
   }
   long runs() const { return runs_; }
+  double seconds_in_runs() const { return in_runs_s_; }
 
  private:
   RunEvaluator& inner_;
   LogWriter& log_;
   long runs_ = 0;
   long live_ = 0;  ///< runs finished, updated as they finish
+  double in_runs_s_ = 0;
 };
 
 Expected<bool> ensure_task(const DesignSettings& s) {
@@ -228,6 +233,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
   InstanceList instances(s.seed);
   const ParameterSpace space = ParameterSpace::pfsm();
 
+  const auto start = std::chrono::steady_clock::now();
   DesignResult result;
   if (s.method == "vanilla") {
     VanillaSettings v;
@@ -256,6 +262,10 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
     result.stop_reason = "generations";
   }
   log_file.reset();
+  // the optimiser's own time: everything but waiting for batches of runs
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  optimiser_seconds_ = total - counter.seconds_in_runs();
+  run_seconds_ = counter.seconds_in_runs();
   replayed_ = (*ledger)->replayed();
   simulated_ms_ = (*ledger)->simulated_ms();
 

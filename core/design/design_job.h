@@ -57,6 +57,9 @@ class DesignJob {
   /// runs answered from the ledger of an interrupted session (after run())
   long replayed() const { return replayed_; }
   double simulated_ms() const { return simulated_ms_; }
+  /// wall seconds the optimiser spent outside batches of runs, and inside them (after run())
+  double optimiser_seconds() const { return optimiser_seconds_; }
+  double run_seconds() const { return run_seconds_; }
 
  private:
   DesignJob(std::string dir, DesignSettings settings) : dir_(std::move(dir)), settings_(std::move(settings)) {}
@@ -64,6 +67,8 @@ class DesignJob {
   DesignSettings settings_;
   long replayed_ = 0;
   double simulated_ms_ = 0;
+  double optimiser_seconds_ = 0;
+  double run_seconds_ = 0;
 };
 
 /// Writes `content` to `path` through a temporary and a rename.

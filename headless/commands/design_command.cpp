@@ -83,7 +83,8 @@ int run_design_job(DesignJob& job, int jobs, bool quiet, RunEvaluator* evaluator
   std::cout << "best (mean score " << format_shortest(score) << " over " << result->best_instances
             << " instances): " << result->best << "\n";
   const double sim_s = job.simulated_ms() / 1000.0;
-  std::printf("wall %.1f s; simulation %.1f s of thread time; %s\n", wall, sim_s,
+  std::printf("wall %.1f s; simulation %.1f s of thread time; optimiser %.3f s = %.3f %% of the time in runs; %s\n", wall,
+              sim_s, job.optimiser_seconds(), job.run_seconds() > 0 ? 100 * job.optimiser_seconds() / job.run_seconds() : 0.0,
               (job.dir() + "/design.json").c_str());
   return kExitOk;
 }
