@@ -223,7 +223,10 @@ bool DesignJob::finished() const {
 
 Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::function<void(const DesignProgress&)>& progress) {
   const DesignSettings& s = settings_;
-  auto ledger = LedgerEvaluator::open(dir_ + "/evaluations.csv", simulator, s.method, s.version);
+  std::filesystem::path dir_path(dir_);
+  if (dir_path.filename().empty()) dir_path = dir_path.parent_path();  // "runs/x/"
+  const std::string design_id = dir_path.filename().string();
+  auto ledger = LedgerEvaluator::open(dir_ + "/evaluations.csv", simulator, design_id, s.method, s.version);
   if (!ledger) return ledger.error();
   // the log is regenerated from the start: the replay reproduces it line for line
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> log_file(std::fopen((dir_ + "/log.jsonl").c_str(), "wb"), std::fclose);

@@ -36,8 +36,9 @@ std::vector<double> evaluate_population(const std::vector<EvoWeights>& populatio
   for (int r = 0; r < runs; ++r) instance_ids.push_back(instances.take());
   for (size_t i = 0; i < population.size(); ++i) {
     const std::string design = weights_design(population[i]);
-    for (int idx : instance_ids)
-      batch.push_back({id_base + static_cast<int64_t>(i), design, instances.seed(idx), generation, idx, phase});
+    for (int r = 0; r < runs; ++r)
+      batch.push_back({id_base + static_cast<int64_t>(i), design, instances.seed(instance_ids[r]), generation,
+                       instance_ids[r], r + 1, phase});
   }
   const auto outcomes = evaluator.run(batch);
   runs_used += static_cast<long>(batch.size());

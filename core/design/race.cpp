@@ -82,7 +82,7 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
       for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
         if (!entries[i].alive) continue;
         batch.push_back({entries[i].candidate.id, entries[i].candidate.design, step.seed, settings.iteration,
-                         step.instance, "race"});
+                         step.instance, step.task, "race"});
         where.emplace_back(i, step.task);
       }
       steps.push_back(step);

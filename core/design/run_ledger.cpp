@@ -54,7 +54,8 @@ double parse_cost(const std::string& s) {
 }  // namespace
 
 Expected<std::unique_ptr<LedgerEvaluator>> LedgerEvaluator::open(const std::string& path, RunEvaluator& inner,
-                                                                 const std::string& method, const std::string& version) {
+                                                                 const std::string& design_id, const std::string& method,
+                                                                 const std::string& version, int n_sub) {
   Replay cache;
   long keep_bytes = 0;
   bool exists = false;
@@ -74,23 +75,23 @@ Expected<std::unique_ptr<LedgerEvaluator>> LedgerEvaluator::open(const std::stri
         if (line_no == 1) {
           if (line != kLedgerHeader) return Error{path + ":1: not a run ledger (expected the header " + std::string(kLedgerHeader) + ")"};
         } else {
-          if (!split_row(line, f) || f.size() != 13)
-            return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: expected 13 fields"};
-          auto seed = parse_integral(f[6]);
-          auto score = parse_real(f[7]);
-          const double cost = parse_cost(f[8]);
-          if (!seed || (!score && f[7] != "nan") || (std::isnan(cost) && f[8] != "nan"))
+          if (!split_row(line, f) || f.size() != 16)
+            return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: expected 16 fields"};
+          auto seed = parse_integral(f[8]);
+          auto score = parse_real(f[9]);
+          const double cost = parse_cost(f[10]);
+          if (!seed || (!score && f[9] != "nan") || (std::isnan(cost) && f[10] != "nan"))
             return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: bad seed, score or cost"};
           RunOutcome o;
           o.score = score ? *score : std::numeric_limits<double>::quiet_NaN();
           o.cost = cost;
           o.failed = std::isinf(cost) && cost > 0;
-          std::stringstream flags(f[9]);
+          std::stringstream flags(f[11]);
           for (std::string flag; std::getline(flags, flag, ';');)
             if (!flag.empty()) o.flags.push_back(flag);
-          auto wall = parse_real(f[10]);
+          auto wall = parse_real(f[12]);
           o.wall_ms = wall ? *wall : 0;
-          cache[std::make_pair(f[12], static_cast<uint64_t>(*seed))].push_back(o);
+          cache[std::make_pair(f[15], static_cast<uint64_t>(*seed))].push_back(o);
         }
         pos = nl + 1;
         keep_bytes = static_cast<long>(pos);
@@ -105,15 +106,18 @@ Expected<std::unique_ptr<LedgerEvaluator>> LedgerEvaluator::open(const std::stri
     std::fprintf(file, "%s\n", kLedgerHeader);
     std::fflush(file);
   }
-  return std::unique_ptr<LedgerEvaluator>(new LedgerEvaluator(file, inner, method, version, std::move(cache)));
+  return std::unique_ptr<LedgerEvaluator>(
+      new LedgerEvaluator(file, inner, design_id, method, version, n_sub, std::move(cache)));
 }
 
-LedgerEvaluator::LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::string method, std::string version,
-                                 Replay replay)
+LedgerEvaluator::LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::string design_id, std::string method,
+                                 std::string version, int n_sub, Replay replay)
     : file_(file),
       inner_(inner),
+      design_id_(std::move(design_id)),
       method_(std::move(method)),
       version_(std::move(version)),
+      n_sub_(n_sub),
       replay_(std::move(replay)),
       last_sync_(std::chrono::steady_clock::now()) {}
 
@@ -125,11 +129,11 @@ LedgerEvaluator::~LedgerEvaluator() {
 
 void LedgerEvaluator::append(const RunRequest& r, const RunOutcome& o) {
   const std::string cost = std::isinf(o.cost) ? "inf" : format_shortest(o.cost);
-  std::fprintf(file_, "%ld,%s,%d,%s,%d,%lld,%llu,%s,%s,%s,%s,%s,\"%s\"\n", ++rows_, method_.c_str(), r.iteration,
-               r.phase.c_str(), r.instance, static_cast<long long>(r.candidate),
+  std::fprintf(file_, "%ld,%s,%s,%d,%s,%d,%d,%lld,%llu,%s,%s,%s,%s,%s,%d,\"%s\"\n", ++rows_, design_id_.c_str(),
+               method_.c_str(), r.iteration, r.phase.c_str(), r.task, r.instance, static_cast<long long>(r.candidate),
                static_cast<unsigned long long>(r.seed), o.failed ? "nan" : format_shortest(o.score).c_str(),
                cost.c_str(), join_flags(o.flags).c_str(), format_shortest(std::round(o.wall_ms * 1000) / 1000).c_str(),
-               version_.c_str(), r.design.c_str());
+               version_.c_str(), n_sub_, r.design.c_str());
 }
 
 std::vector<RunOutcome> LedgerEvaluator::run(std::span<const RunRequest> batch, const RunDone& on_done) {

@@ -17,14 +17,16 @@ namespace automode {
 
 /// Fixed columns of evaluations.csv.
 inline constexpr const char* kLedgerHeader =
-    "run,method,iteration,phase,instance,candidate,seed,score,cost,flags,wall_ms,version,design";
+    "run,design_id,method,iteration,phase,task,instance,candidate,seed,score,cost,flags,wall_ms,version,n_sub,design";
 
 class LedgerEvaluator : public RunEvaluator {
  public:
   /// Opens (or creates) the ledger at `path`; existing complete rows become the replay cache. A
   /// torn last line (a kill during a write) is dropped; any other malformed row is an error.
+  /// `design_id` names the design in every row; `n_sub` is the engine's physics steps per tick.
   static Expected<std::unique_ptr<LedgerEvaluator>> open(const std::string& path, RunEvaluator& inner,
-                                                         const std::string& method, const std::string& version);
+                                                         const std::string& design_id, const std::string& method,
+                                                         const std::string& version, int n_sub = 1);
   using Replay = std::map<std::pair<std::string, uint64_t>, std::vector<RunOutcome>>;
   ~LedgerEvaluator() override;
 
@@ -36,13 +38,15 @@ class LedgerEvaluator : public RunEvaluator {
   double simulated_ms() const { return simulated_ms_; }
 
  private:
-  LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::string method, std::string version, Replay replay);
+  LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::string design_id, std::string method, std::string version,
+                  int n_sub, Replay replay);
   void append(const RunRequest& r, const RunOutcome& o);
   void sync_if_due();
 
   std::FILE* file_;
   RunEvaluator& inner_;
-  std::string method_, version_;
+  std::string design_id_, method_, version_;
+  int n_sub_ = 1;
   Replay replay_;  ///< rows of the interrupted session not yet consumed, per (design, seed)
   long runs_ = 0, replayed_ = 0, rows_ = 0;
   double simulated_ms_ = 0;

@@ -16,6 +16,7 @@ struct RunRequest {
   uint64_t seed = 0;       ///< the instance: initial condition and all noise streams
   int iteration = 0;       ///< race / generation number, for the ledger
   int instance = 0;        ///< index of the seed in the design's instance list (1-based), for the ledger
+  int task = 0;            ///< race task t (1-based) or run index within a generation, for the ledger
   std::string phase;       ///< e.g. "race", "generation", "post-evaluation"
 };
 
