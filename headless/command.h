@@ -18,6 +18,7 @@ void register_score(CLI::App& app, Action& action);
 void register_bench(CLI::App& app, Action& action);
 void register_target_runner(CLI::App& app, Action& action);
 void register_design(CLI::App& app, Action& action);
+void register_quality(CLI::App& app, Action& action);
 /// the embedded default job run by `automode` with no command
 int run_main_job();
 

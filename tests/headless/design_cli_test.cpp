@@ -123,3 +123,27 @@ TEST(DesignCli, IraceFilesAndTheTargetRunnerContract) {
 
 }  // namespace
 }  // namespace automode
+
+namespace automode {
+namespace {
+
+TEST(QualityCli, WritesPerRunScoresAndASummaryAndReusesFinishedDesigns) {
+  const std::string d = ::testing::TempDir() + "quality_cli";
+  std::filesystem::remove_all(d);
+  const std::string cmd = "quality --task smoke --budget 300 --designs 2 --assess 3 --random 5 --random-runs 2 --methods vanilla -o " + d;
+  auto r = testing::run_cli(cmd);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(testing::slurp(d + "/quality.json"));
+  EXPECT_EQ(j["methods"]["vanilla"]["design_means"].size(), 2u);
+  EXPECT_TRUE(j["methods"].contains("random-best"));
+  const std::string csv = testing::slurp(d + "/quality.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3 + 3);  // header, designs, random best
+  const std::string before = testing::slurp(d + "/vanilla-1/design.json");
+  auto again = testing::run_cli(cmd);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(testing::slurp(d + "/quality.csv"), csv);
+  EXPECT_EQ(testing::slurp(d + "/vanilla-1/design.json"), before);
+}
+
+}  // namespace
+}  // namespace automode
