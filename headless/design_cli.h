@@ -15,6 +15,7 @@ struct DesignArgs {
   bool mpi = false;
   int min_survival = 0;
   bool post_selection = false;
+  bool elitist = false;
   bool uniform_mutation = false;
   bool quiet = false;
 };

@@ -21,11 +21,15 @@ struct ChocolateSettings {
   bool soft_restart = true;
   double restart_threshold = 0.01;  ///< 10^(−digits)
   bool post_selection = false;
+  bool elitist = false;             ///< irace ≥ 2 elitist racing (design-methods.md §7.1)
+  int elitist_new_instances = 1;    ///< T_new
+  int elitist_limit = 2;
 };
 
 /// floor(2 + log2 d) for the space.
 int chocolate_default_count(const ParameterSpace& space);
-/// (minSurvival + 1) · N_iter · (mu + 5·eachTest): 900 for d = 133.
+/// Non-elitist: (minSurvival + 1) · N_iter · (mu + 5·eachTest) = 900 for d = 133; elitist: §7.1's
+/// formula, 1 350 for d = 133.
 long chocolate_minimum_budget(const ChocolateSettings& s, const ParameterSpace& space);
 
 DesignResult run_chocolate(const ChocolateSettings& settings, const ParameterSpace& space, InstanceList& instances,

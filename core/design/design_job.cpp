@@ -35,7 +35,7 @@ nlohmann::json settings_json(const DesignSettings& s) {
           {"seed", s.seed},
           {"version", s.version},
           {"options", {{"min_survival", s.min_survival}, {"post_selection", s.post_selection},
-                       {"uniform_mutation", s.uniform_mutation}}}};
+                       {"elitist", s.elitist}, {"uniform_mutation", s.uniform_mutation}}}};
 }
 
 
@@ -157,12 +157,14 @@ Expected<bool> check_design_settings(const DesignSettings& s, int max_states, in
   } else if (s.method == "chocolate") {
     ChocolateSettings c;
     c.budget = s.budget;
+    c.elitist = s.elitist;
     if (s.min_survival > 0) c.min_survival = s.min_survival;
     const ParameterSpace space = ParameterSpace::pfsm(max_states, max_edges);
     const long minimum = chocolate_minimum_budget(c, space);
     if (s.budget < minimum)
       return Error{"budget " + std::to_string(s.budget) + " is below Chocolate's minimum of " + std::to_string(minimum) +
-                   " ((minSurvival + 1) · N_iter · (mu + 5·eachTest), design-methods.md §5.2)"};
+                   (s.elitist ? " (the elitist formula of design-methods.md §7.1)"
+                              : " ((minSurvival + 1) · N_iter · (mu + 5·eachTest), design-methods.md §5.2)")};
   } else if (s.method == "evostick") {
     EvoStickSettings e;
     if (s.budget < evostick_minimum_budget(e))
@@ -207,6 +209,7 @@ Expected<DesignJob> DesignJob::resume(const std::string& dir) {
     const auto& o = j.at("options");
     s.min_survival = o.at("min_survival").get<int>();
     s.post_selection = o.at("post_selection").get<bool>();
+    s.elitist = o.value("elitist", false);
     s.uniform_mutation = o.at("uniform_mutation").get<bool>();
   } catch (const nlohmann::json::exception& e) {
     return Error{path + ": corrupted settings: " + e.what()};
@@ -250,6 +253,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
     c.seed = s.seed;
     if (s.min_survival > 0) c.min_survival = s.min_survival;
     c.post_selection = s.post_selection;
+    c.elitist = s.elitist;
     result = run_chocolate(c, space, instances, counter, &log);
   } else {
     EvoStickSettings e;

@@ -22,6 +22,7 @@ struct DesignSettings {
   std::string version;
   int min_survival = 0;        ///< 0: the method's default (Vanilla 1, Chocolate floor(2 + log2 d))
   bool post_selection = false; ///< Chocolate option (irace 4.x)
+  bool elitist = false;        ///< Chocolate option: irace ≥ 2 elitist racing
   bool uniform_mutation = false;  ///< EvoStick option: U(−1, 1) as the reference code
 };
 

@@ -16,6 +16,7 @@ struct Entry {
   RaceCandidate candidate;
   std::vector<double> costs;  ///< one per race task
   bool alive = true;
+  int protected_until = 0;    ///< elitist: not eliminated before this race task
 };
 
 // rank sums of the alive over all rows, with the costs matrix they came from
@@ -54,8 +55,23 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
                     InstanceList& instances, RunEvaluator& evaluator,
                     const std::function<void(const RaceStep&)>& on_step) {
   std::vector<Entry> entries;
-  for (const auto& c : candidates) entries.push_back({c, {}, true});
+  for (const auto& c : candidates) {
+    Entry e{c, {}, true, 0};
+    // an elite is protected until the race has passed every old instance it knows
+    for (size_t pos = 0; pos < settings.schedule.size(); ++pos)
+      if (c.known.count(settings.schedule[pos])) e.protected_until = static_cast<int>(pos) + 1;
+    entries.push_back(std::move(e));
+  }
   RaceResult result;
+  int tests_without_elimination = 0;
+  const int covered_after = static_cast<int>(settings.schedule.size());  // every old instance seen
+  auto instance_at = [&](int task) { return task <= covered_after ? settings.schedule[task - 1] : instances.take(); };
+  // runs task `task` would need: the alive candidates without a known cost there
+  auto runs_needed = [&](int instance) {
+    long n = 0;
+    for (const Entry& e : entries) n += e.alive && !e.candidate.known.count(instance);
+    return n;
+  };
   auto alive_count = [&] {
     return static_cast<int>(std::count_if(entries.begin(), entries.end(), [](const Entry& e) { return e.alive; }));
   };
@@ -63,9 +79,18 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
   int t = 0;
   while (true) {
     const int alive = alive_count();
-    // stop checks before running task t + 1 (non-elitist irace)
-    if (alive <= settings.min_survival) { result.stop_reason = "survivors"; break; }
-    if (t + 1 > settings.first_test && result.runs_used + alive > settings.budget) { result.stop_reason = "budget"; break; }
+    // stop checks before running task t + 1; the elitist race checks only once it has covered
+    // every old instance
+    const bool may_stop = !settings.elitist || t >= covered_after;
+    if (may_stop && alive <= settings.min_survival) { result.stop_reason = "survivors"; break; }
+    if (may_stop && t + 1 > settings.first_test) {
+      const long next = settings.elitist && t + 1 <= covered_after ? runs_needed(settings.schedule[t]) : alive;
+      if (result.runs_used + next > settings.budget) { result.stop_reason = "budget"; break; }
+    }
+    if (settings.elitist && may_stop && tests_without_elimination >= settings.elitist_limit) {
+      result.stop_reason = "no elimination";
+      break;
+    }
 
     // the first tests' instances have no test between them: dispatch them as one batch
     const int tasks_now = t == 0 ? settings.first_test : 1;
@@ -76,13 +101,19 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
       RaceStep step;
       step.iteration = settings.iteration;
       step.task = t + 1 + k;
-      step.instance = instances.take();
+      step.instance = instance_at(step.task);
       step.seed = instances.seed(step.instance);
       step.alive_before = alive;
       for (int i = 0; i < static_cast<int>(entries.size()); ++i) {
-        if (!entries[i].alive) continue;
-        batch.push_back({entries[i].candidate.id, entries[i].candidate.design, step.seed, settings.iteration,
-                         step.instance, step.task, "race"});
+        Entry& e = entries[i];
+        if (!e.alive) continue;
+        e.costs.resize(static_cast<size_t>(step.task), 0.0);
+        if (auto known = e.candidate.known.find(step.instance); known != e.candidate.known.end()) {
+          e.costs[static_cast<size_t>(step.task - 1)] = known->second;  // elites are not re-run
+          continue;
+        }
+        batch.push_back({e.candidate.id, e.candidate.design, step.seed, settings.iteration, step.instance, step.task,
+                         "race"});
         where.emplace_back(i, step.task);
       }
       steps.push_back(step);
@@ -91,8 +122,12 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
     result.runs_used += static_cast<long>(batch.size());
     for (size_t b = 0; b < outcomes.size(); ++b) {
       Entry& e = entries[where[b].first];
-      e.costs.push_back(outcomes[b].failed ? std::numeric_limits<double>::infinity() : outcomes[b].cost);
+      e.costs[static_cast<size_t>(where[b].second - 1)] =
+          outcomes[b].failed ? std::numeric_limits<double>::infinity() : outcomes[b].cost;
     }
+    for (size_t k = 0; k < steps.size(); ++k)
+      for (Entry& e : entries)
+        if (e.alive) result.costs[e.candidate.id][steps[k].instance] = e.costs[static_cast<size_t>(steps[k].task - 1)];
     // a failed run (cost +∞) removes its candidate, as irace does
     for (Entry& e : entries)
       if (e.alive && std::any_of(e.costs.begin(), e.costs.end(), [](double c) { return std::isinf(c); })) e.alive = false;
@@ -103,6 +138,12 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
       const bool last_of_batch = k + 1 == steps.size();
       if (last_of_batch && t >= settings.first_test && t % settings.each_test == 0 && alive_count() > 1) {
         step.tested = true;
+        // a protected elite keeps its place whatever the test says
+        auto eliminate = [t](Entry& e, RaceStep& st) {
+          if (e.protected_until > t) return;
+          e.alive = false;
+          st.eliminated.push_back(e.candidate.id);
+        };
         Standing s = standing(entries, t);
         if (s.alive.size() == 2) {
           double p = std::numeric_limits<double>::quiet_NaN();
@@ -111,8 +152,8 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
           const PairVerdict v = two_candidate_test(a, b, settings.alpha, &p);
           step.test = std::isnan(p) ? "dominance" : "wilcoxon";
           step.p_value = p;
-          if (v == PairVerdict::DropFirst) { entries[s.alive[0]].alive = false; step.eliminated.push_back(entries[s.alive[0]].candidate.id); }
-          if (v == PairVerdict::DropSecond) { entries[s.alive[1]].alive = false; step.eliminated.push_back(entries[s.alive[1]].candidate.id); }
+          if (v == PairVerdict::DropFirst) eliminate(entries[s.alive[0]], step);
+          if (v == PairVerdict::DropSecond) eliminate(entries[s.alive[1]], step);
         } else {
           step.test = "friedman";
           step.statistic = s.friedman.statistic;
@@ -120,13 +161,11 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
           if (s.friedman.defined && s.friedman.p_value < settings.alpha) {
             const ConoverResult keep = conover_keep(s.friedman, t, settings.alpha);
             for (size_t c = 0; c < s.alive.size(); ++c)
-              if (!keep.keep[c]) {
-                entries[s.alive[c]].alive = false;
-                step.eliminated.push_back(entries[s.alive[c]].candidate.id);
-              }
+              if (!keep.keep[c]) eliminate(entries[s.alive[c]], step);
           }
         }
       }
+      if (step.tested) tests_without_elimination = step.eliminated.empty() ? tests_without_elimination + 1 : 0;
       Standing now = standing(entries, t);
       if (!now.alive.empty()) {
         const int best = now.alive[now.friedman.best];

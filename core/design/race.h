@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ namespace automode {
 struct RaceCandidate {
   int64_t id = 0;
   std::string design;  ///< canonical FSM string (or weights), the runs' design
+  /// costs already known by instance index (an elite's earlier runs, elitist racing only)
+  std::map<int, double> known;
 };
 
 struct RaceSettings {
@@ -25,6 +28,11 @@ struct RaceSettings {
   double alpha = 0.05;
   long budget = 0;  ///< B_race: runs this race may start
   int iteration = 1;
+  // elitist racing (design-methods.md §7.1)
+  bool elitist = false;
+  int elitist_limit = 2;        ///< stop after this many consecutive tests without elimination
+  std::vector<int> schedule;    ///< instance indices to race on first (new ones, then old ones shuffled)
+  int old_instances = 0;        ///< how many of the schedule are previously seen instances
 };
 
 /// One step of the race, for the log.
@@ -46,6 +54,7 @@ struct RaceStep {
 
 struct RaceResult {
   std::vector<int64_t> ranking;       ///< the alive candidates, best first (rank sum over all rows)
+  std::map<int64_t, std::map<int, double>> costs;  ///< every candidate's costs by instance index
   std::vector<double> mean_costs;     ///< of each ranked candidate over the race's rows
   std::vector<int64_t> elites;        ///< first min(alive, min_survival), duplicates removed
   long runs_used = 0;

@@ -15,7 +15,7 @@ DesignResult run_vanilla(const VanillaSettings& s, const ParameterSpace& space, 
   RandomStream rng(s.seed, StreamKind::Design, 1);
   const int n = vanilla_candidates(s);
   std::vector<RaceCandidate> candidates;
-  for (int i = 0; i < n; ++i) candidates.push_back({i + 1, space.to_fsm_string(space.sample_uniform(rng))});
+  for (int i = 0; i < n; ++i) candidates.push_back({i + 1, space.to_fsm_string(space.sample_uniform(rng)), {}});
   if (observer) observer->on_iteration(1, n, s.budget, 0);
   RaceSettings rs;
   rs.min_survival = s.min_survival;

@@ -50,6 +50,7 @@ DesignJob open_design_job(const DesignArgs& a) {
     s.version = AUTOMODE_VERSION;
     s.min_survival = a.min_survival;
     s.post_selection = a.post_selection;
+    s.elitist = a.elitist;
     s.uniform_mutation = a.uniform_mutation;
     job = DesignJob::create(a.out.empty() ? default_out(a) : a.out, s);
   }
@@ -102,6 +103,7 @@ void register_design(CLI::App& app, Action& action) {
   c->add_flag("--mpi", a->mpi, "distribute the runs over MPI ranks (launch with mpirun); rank 0 optimises");
   c->add_option("--min-survival", a->min_survival, "race survivors (default: Vanilla 1, Chocolate floor(2 + log2 d))");
   c->add_flag("--post-selection", a->post_selection, "Chocolate: race the elites of all iterations at the end (irace 4.x)");
+  c->add_flag("--elitist", a->elitist, "Chocolate: elitist racing of irace >= 2 (elites keep their runs, are protected)");
   c->add_flag("--uniform-mutation", a->uniform_mutation, "EvoStick: U(-1, 1) mutation as the reference code");
   c->add_flag("--quiet", a->quiet, "no progress display");
   c->callback([&action, a] {

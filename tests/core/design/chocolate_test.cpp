@@ -78,3 +78,42 @@ TEST(Chocolate, ImprovesOnTheFirstRace) {
 
 }  // namespace
 }  // namespace automode
+
+namespace automode {
+namespace {
+
+// design-methods.md §7.1: elites keep their runs and are protected until the old instances pass
+TEST(Chocolate, ElitistRacingReusesEliteRunsAndMeetsItsMinimum) {
+  const ParameterSpace space = ParameterSpace::pfsm();
+  ChocolateSettings s;
+  s.elitist = true;
+  EXPECT_EQ(chocolate_minimum_budget(s, space), 1350);  // irace 3.5 says the same for d = 133
+  s.budget = 20000;
+  testing::FakeEvaluator eval(0.2);
+  InstanceList instances(12);
+  struct Obs : DesignObserver {
+    void on_iteration(int, int n, long, int e) override { rows.emplace_back(n, e); }
+    void on_race_step(const RaceStep& st) override { steps.push_back(st); }
+    std::vector<std::pair<int, int>> rows;
+    std::vector<RaceStep> steps;
+  } obs;
+  const DesignResult r = run_chocolate(s, space, instances, eval, &obs);
+  EXPECT_EQ(r.runs_used, eval.runs);
+  EXPECT_LE(r.runs_used, 20000);
+  ASSERT_GE(obs.rows.size(), 2u);
+  // in race 2 the elites do not run on the instances they have: its first batch is smaller than
+  // (elites + new) × 5
+  const auto& second = obs.rows[1];
+  long race2_first = -1;
+  for (const auto& st : obs.steps)
+    if (st.iteration == 2 && st.task == 5) race2_first = st.runs_used;
+  ASSERT_GT(race2_first, 0);
+  EXPECT_LT(race2_first, static_cast<long>(second.first) * 5);
+  // and the same seed gives the same design
+  testing::FakeEvaluator again(0.2);
+  InstanceList same(12);
+  EXPECT_EQ(run_chocolate(s, space, same, again).best, r.best);
+}
+
+}  // namespace
+}  // namespace automode

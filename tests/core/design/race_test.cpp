@@ -12,7 +12,7 @@ namespace {
 
 std::vector<RaceCandidate> candidates(int n) {
   std::vector<RaceCandidate> c;
-  for (int i = 0; i < n; ++i) c.push_back({i + 1, "design-" + std::to_string(i)});
+  for (int i = 0; i < n; ++i) c.push_back({i + 1, "design-" + std::to_string(i), {}});
   return c;
 }
 
