@@ -19,6 +19,14 @@ double median_of(std::vector<double> v) {
   return v.size() % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
 }
 
+nlohmann::json physics_settings_json(const SimulationOptions& o) {
+  return {{"engine", "box2d-2.4.1"},
+          {"steps_per_tick", 1},
+          {"clamp_passes", o.clamp_passes},
+          {"velocity_iterations", o.velocity_iterations},
+          {"position_iterations", o.position_iterations}};
+}
+
 std::vector<EvaluationResult> run_seeds(const World& world, const Design& design, uint64_t first_seed, int runs,
                                         int jobs, bool progress, const std::string& label) {
   std::vector<uint64_t> seeds;
@@ -57,9 +65,7 @@ std::string format_evaluation(const TaskDefinition& task, const std::string& des
     j["settings"] = {{"ticks", task.ticks()},
                      {"tick_s", task.tick_s},
                      {"robots", task.robot_count},
-                     {"physics", {{"engine", "box2d-2.4.1"}, {"steps_per_tick", 1}, {"clamp_passes", options.clamp_passes},
-                                  {"velocity_iterations", options.velocity_iterations},
-                                  {"position_iterations", options.position_iterations}}}};
+                     {"physics", physics_settings_json(options)}};
     j["runs"] = nlohmann::json::array();
     for (const auto& r : results) j["runs"].push_back({{"seed", r.seed}, {"score", r.score}, {"flags", r.flags}});
     j["mean"] = mean;

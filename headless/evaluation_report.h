@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "simulation/evaluation.h"
+#include "simulation/simulation_options.h"
 
 namespace automode::cli {
 
@@ -26,5 +29,8 @@ std::string format_evaluation(const TaskDefinition& task, const std::string& des
                               const std::vector<EvaluationResult>& results, const std::string& format);
 
 double median_of(std::vector<double> values);
+
+/// The physics settings recorded with every result (engine, steps per tick, clamp, iterations).
+nlohmann::json physics_settings_json(const SimulationOptions& options);
 
 }  // namespace automode::cli

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <unordered_set>
 
 #include "core/statistics/friedman.h"
@@ -136,6 +137,7 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
       RaceStep& step = steps[k];
       t = step.task;
       const bool last_of_batch = k + 1 == steps.size();
+      std::optional<Standing> tested;  // the test's standing, reused when it eliminated nobody
       if (last_of_batch && t >= settings.first_test && t % settings.each_test == 0 && alive_count() > 1) {
         step.tested = true;
         // a protected elite keeps its place whatever the test says
@@ -144,7 +146,8 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
           e.alive = false;
           st.eliminated.push_back(e.candidate.id);
         };
-        Standing s = standing(entries, t);
+        tested = standing(entries, t);
+        const Standing& s = *tested;
         if (s.alive.size() == 2) {
           double p = std::numeric_limits<double>::quiet_NaN();
           const auto& a = entries[s.alive[0]].costs;
@@ -166,7 +169,7 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
         }
       }
       if (step.tested) tests_without_elimination = step.eliminated.empty() ? tests_without_elimination + 1 : 0;
-      Standing now = standing(entries, t);
+      const Standing now = tested && step.eliminated.empty() ? std::move(*tested) : standing(entries, t);
       if (!now.alive.empty()) {
         const int best = now.alive[now.friedman.best];
         step.best = entries[best].candidate.id;

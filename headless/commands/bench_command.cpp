@@ -114,12 +114,9 @@ void register_bench(CLI::App& app, Action& action) {
               "the contact-accuracy benchmark of robot-model.md §11: 100 seeds in SCA, exploration and dense attraction");
   c->callback([&action, o, design] {
     action = [o, design] {
-      const SimulationOptions physics;
       nlohmann::json out{{"version", AUTOMODE_VERSION},
                          {"jobs", o->jobs},
-                         {"physics", {{"engine", "box2d-2.4.1"}, {"steps_per_tick", 1}, {"clamp_passes", physics.clamp_passes},
-                                      {"velocity_iterations", physics.velocity_iterations},
-                                      {"position_iterations", physics.position_iterations}}},
+                         {"physics", physics_settings_json(SimulationOptions{})},
                          {"tasks", nlohmann::json::array()}};
       std::vector<BenchRow> rows;
       if (o->penetration) {
