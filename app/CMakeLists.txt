@@ -1,0 +1,11 @@
+# The automode-studio application: everything but main.cpp is a library the gui_ tests link.
+file(GLOB_RECURSE APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+if(NOT APP_SOURCES)  # nothing but main.cpp yet
+  return()
+endif()
+add_library(automode_app STATIC ${APP_SOURCES})
+set_target_properties(automode_app PROPERTIES AUTOMOC ON)
+target_link_libraries(automode_app PUBLIC automode_views PRIVATE nlohmann_json::nlohmann_json)
+add_executable(automode-studio main.cpp)
+target_link_libraries(automode-studio PRIVATE automode_app)
