@@ -1,0 +1,212 @@
+#include "views/fsm_document.h"
+
+#include <QUndoStack>
+
+#include <cmath>
+#include <string>
+
+#include "core/fsm/fsm_reader.h"
+#include "core/fsm/fsm_validator.h"
+#include "core/fsm/fsm_writer.h"
+#include "core/modules/module_registry.h"
+#include "views/fsm_commands.h"
+#include "views/fsm_layout.h"
+
+namespace automode::views {
+
+namespace {
+
+QString state_name(int i) { return QString("S%1").arg(i); }
+
+}  // namespace
+
+FsmDocument::FsmDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {}
+
+FsmDocument::~FsmDocument() = default;
+
+QPointF FsmDocument::position(int state) const {
+  return state >= 0 && state < data_.positions.size() ? data_.positions[state] : QPointF();
+}
+
+QString FsmDocument::canonical() const {
+  return data_.fsm.states.empty() ? QString() : QString::fromStdString(write_fsm(data_.fsm));
+}
+
+QString FsmDocument::named() const {
+  return data_.fsm.states.empty() ? QString() : QString::fromStdString(write_fsm_named(data_.fsm));
+}
+
+bool FsmDocument::refuse(const QString& message) {
+  emit refused(message);
+  return false;
+}
+
+bool FsmDocument::validState(int state, const char* what) {
+  if (state >= 0 && state < stateCount()) return true;
+  return refuse(tr("%1: there is no state %2 (the FSM has %3)").arg(what).arg(state).arg(stateCount()));
+}
+
+bool FsmDocument::validEdge(int state, int edge, const char* what) {
+  if (!validState(state, what)) return false;
+  const int n = static_cast<int>(data_.fsm.states[state].edges.size());
+  if (edge >= 0 && edge < n) return true;
+  return refuse(tr("%1: %2 has no transition %3 (it has %4)").arg(what, state_name(state)).arg(edge).arg(n));
+}
+
+// the parameter must belong to the module and lie in its design-space domain (§5.3)
+bool FsmDocument::checkParameter(const QString& owner, int module_id, bool behaviour, const QString& flag,
+                                 double value) {
+  const ModuleSpec* module = behaviour ? find_behaviour(module_id) : find_condition(module_id);
+  const ParameterSpec* spec = module ? module->param(flag.toStdString()) : nullptr;
+  if (!spec)
+    return refuse(tr("%1: %2 has no parameter '%3'")
+                      .arg(owner, module ? QString::fromUtf8(module->label.data(), module->label.size())
+                                         : QString("module %1").arg(module_id),
+                           flag));
+  if (!std::isfinite(value) || !in_design_space(*spec, value))
+    return refuse(tr("%1: %2 must be %3, got %4")
+                      .arg(owner, QString::fromUtf8(spec->symbol.data(), spec->symbol.size()),
+                           QString::fromStdString(describe_domain(*spec)))
+                      .arg(value));
+  return true;
+}
+
+void FsmDocument::push(FsmCommand* command) { undo_->push(command); }
+
+bool FsmDocument::addState(int behaviour, QPointF position) {
+  if (!find_behaviour(behaviour)) return refuse(tr("Add state: unknown behaviour id %1").arg(behaviour));
+  if (stateCount() >= kMaxStates)
+    return refuse(tr("Add state: the paper's design space allows at most %1 states, and this FSM has %2 already")
+                      .arg(kMaxStates)
+                      .arg(stateCount()));
+  push(new AddStateCommand(this, behaviour, position));
+  return true;
+}
+
+bool FsmDocument::removeState(int state) {
+  if (!validState(state, "Remove state")) return false;
+  push(new RemoveStateCommand(this, state));
+  return true;
+}
+
+bool FsmDocument::moveState(int state, QPointF position) {
+  if (!validState(state, "Move state")) return false;
+  if (data_.positions[state] == position) return true;
+  push(new MoveStateCommand(this, state, position));
+  return true;
+}
+
+bool FsmDocument::setBehaviour(int state, int behaviour) {
+  if (!validState(state, "Set behaviour")) return false;
+  if (!find_behaviour(behaviour)) return refuse(tr("Set behaviour: unknown behaviour id %1").arg(behaviour));
+  if (data_.fsm.states[state].behaviour == behaviour) return true;
+  push(new SetBehaviourCommand(this, state, behaviour));
+  return true;
+}
+
+bool FsmDocument::setStateParameter(int state, const QString& flag, double value) {
+  if (!validState(state, "Set parameter")) return false;
+  if (!checkParameter(state_name(state), data_.fsm.states[state].behaviour, true, flag, value)) return false;
+  if (data_.fsm.states[state].params.get(flag.toStdString()) == value) return true;
+  push(new SetParameterCommand(this, state, -1, flag, value));
+  return true;
+}
+
+bool FsmDocument::setEdgeParameter(int state, int edge, const QString& flag, double value) {
+  if (!validEdge(state, edge, "Set parameter")) return false;
+  const PfsmEdge& e = data_.fsm.states[state].edges[edge];
+  if (!checkParameter(QString("%1 transition %2").arg(state_name(state)).arg(edge), e.condition, false, flag, value))
+    return false;
+  if (e.params.get(flag.toStdString()) == value) return true;
+  push(new SetParameterCommand(this, state, edge, flag, value));
+  return true;
+}
+
+bool FsmDocument::addEdge(int from, int to, int condition) {
+  if (!validState(from, "Add transition") || !validState(to, "Add transition")) return false;
+  if (!find_condition(condition)) return refuse(tr("Add transition: unknown condition id %1").arg(condition));
+  if (from == to)
+    return refuse(tr("Add transition: a self-loop on %1 is not allowed (the FSM string cannot express it: targets "
+                     "skip the state itself)")
+                      .arg(state_name(from)));
+  if (static_cast<int>(data_.fsm.states[from].edges.size()) >= kMaxEdges)
+    return refuse(tr("Add transition: the paper's design space allows at most %1 outgoing transitions per state, and "
+                     "%2 has %1 already")
+                      .arg(kMaxEdges)
+                      .arg(state_name(from)));
+  push(new AddEdgeCommand(this, from, to, condition));
+  return true;
+}
+
+bool FsmDocument::removeEdge(int state, int edge) {
+  if (!validEdge(state, edge, "Remove transition")) return false;
+  push(new RemoveEdgeCommand(this, state, edge));
+  return true;
+}
+
+bool FsmDocument::setCondition(int state, int edge, int condition) {
+  if (!validEdge(state, edge, "Set condition")) return false;
+  if (!find_condition(condition)) return refuse(tr("Set condition: unknown condition id %1").arg(condition));
+  if (data_.fsm.states[state].edges[edge].condition == condition) return true;
+  push(new SetConditionCommand(this, state, edge, condition));
+  return true;
+}
+
+bool FsmDocument::setEdgeTarget(int state, int edge, int target) {
+  if (!validEdge(state, edge, "Set target") || !validState(target, "Set target")) return false;
+  if (target == state)
+    return refuse(tr("Set target: a self-loop on %1 is not allowed (the FSM string cannot express it: targets skip "
+                     "the state itself)")
+                      .arg(state_name(state)));
+  if (data_.fsm.states[state].edges[edge].target == target) return true;
+  push(new SetEdgeTargetCommand(this, state, edge, target));
+  return true;
+}
+
+bool FsmDocument::makeInitial(int state) {
+  if (!validState(state, "Make initial")) return false;
+  if (state == 0) return true;
+  push(new MakeInitialCommand(this, state));
+  return true;
+}
+
+bool FsmDocument::replaceFsm(const Pfsm& fsm, const QVector<QPointF>& positions) {
+  for (const FsmIssue& issue : validate_fsm(fsm))
+    if (issue.error) return refuse(tr("Replace FSM: %1").arg(QString::fromStdString(issue.message)));
+  FsmSnapshot after{fsm, positions};
+  if (after.positions.size() != static_cast<int>(fsm.states.size())) after.positions = layout_or_row(fsm);
+  if (after == data_) return true;
+  push(new ReplaceFsmCommand(this, std::move(after), tr("Replace FSM")));
+  return true;
+}
+
+bool FsmDocument::replaceFromString(const QString& text, QString* error) {
+  auto read = read_fsm(text.toStdString());
+  if (!read) {
+    if (error) *error = QString::fromStdString(read.error().message);
+    return false;
+  }
+  const Pfsm& fsm = read->fsm;
+  const bool same_count = static_cast<int>(fsm.states.size()) == stateCount();
+  return replaceFsm(fsm, same_count ? data_.positions : QVector<QPointF>{});
+}
+
+bool FsmDocument::autoLayout(QString* error) {
+  FsmLayout layout = layout_fsm(data_.fsm);
+  if (!layout.ok()) {
+    if (error) *error = layout.error;
+    return refuse(tr("Auto layout: %1").arg(layout.error));
+  }
+  if (layout.positions == data_.positions) return true;
+  push(new AutoLayoutCommand(this, std::move(layout.positions)));
+  return true;
+}
+
+void FsmDocument::reset(const Pfsm& fsm, const QVector<QPointF>& positions) {
+  undo_->clear();
+  data_.fsm = fsm;
+  data_.positions = positions.size() == static_cast<int>(fsm.states.size()) ? positions : layout_or_row(fsm);
+  emit changed();
+}
+
+}  // namespace automode::views
