@@ -50,6 +50,8 @@ class Simulation {
   const PenetrationStats penetration() const { return penetration_.summary(); }
   int box2d_steps() const { return physics_->box2d_steps(); }
   ObjectiveResult finish_objective() { return measure_->finish(); }
+  /// F if the run ended now (after tick()), for live display
+  ObjectiveResult objective_now() const { return measure_->current(); }
 
  private:
   Simulation(const World& world, const Design& design, uint64_t seed, const SimulationOptions& options,

@@ -19,7 +19,10 @@ class CountInRegionMeasure final : public ObjectiveMeasure {
     last_size_ = static_cast<int>(poses.size());
   }
 
-  ObjectiveResult finish() override {
+  ObjectiveResult finish() override { return current(); }
+
+  /// the sum so far, or the count at the last observed tick
+  ObjectiveResult current() const override {
     switch (p_.aggregate) {
       case CountAggregate::SumOverTicks: return {static_cast<double>(sum_), {}};
       case CountAggregate::Final: return {static_cast<double>(last_), {}};

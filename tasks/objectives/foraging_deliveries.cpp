@@ -28,7 +28,9 @@ class ForagingDeliveriesMeasure final : public ObjectiveMeasure {
     }
   }
 
-  ObjectiveResult finish() override { return {static_cast<double>(delivered_), {}}; }
+  ObjectiveResult finish() override { return current(); }
+  /// the deliveries so far
+  ObjectiveResult current() const override { return {static_cast<double>(delivered_), {}}; }
 
  private:
   const ForagingDeliveries& def_;

@@ -24,7 +24,10 @@ class MaxRegionFractionMeasure final : public ObjectiveMeasure {
     last_size_ = static_cast<int>(poses.size());
   }
 
-  ObjectiveResult finish() override {
+  ObjectiveResult finish() override { return current(); }
+
+  /// the fraction at the last observed tick
+  ObjectiveResult current() const override {
     const int n = robot_count_ > 0 ? robot_count_ : last_size_;
     return {n > 0 ? static_cast<double>(best_) / n : 0.0, {}};
   }

@@ -27,6 +27,10 @@ class ObjectiveMeasure {
   virtual void observe(int tick, std::span<const Pose> poses) = 0;
   /// F after the last observed tick (T)
   virtual ObjectiveResult finish() = 0;
+  /// F if the run ended after the last observed tick, for live display; equals finish() after
+  /// tick T. Before any tick: the value of no observation, as finish() would give it (0 for the
+  /// counts, the fallback of a coverage measure).
+  virtual ObjectiveResult current() const = 0;
 };
 
 /// A measure with its parameters, shared read-only by all runs of a task.

@@ -219,5 +219,21 @@ TEST(Simulation, PlacementKeepsRobotsApartAndInside) {
   }
 }
 
+// objective_now(): the live F (count in the central disc at the last tick), finish's value after T
+TEST(Simulation, ObjectiveNowFollowsTheRunAndEndsAtTheFinalScore) {
+  const World world(make_task(1, 3, 0.66));  // 30 ticks, F = robots in the disc r 0.3 at the end
+  const Design d = constant({0.12, 0.12});
+  auto s = start(world, d, noise_free({{0.2, 0, 0}}));  // drives out of the disc along +x
+  EXPECT_DOUBLE_EQ(s->objective_now().value, 0);        // nothing observed yet
+  s->step();
+  s->step();
+  EXPECT_DOUBLE_EQ(s->objective_now().value, 1);  // x = 0.212: still inside
+  while (s->step()) {}
+  EXPECT_GT(s->poses()[0].x, 0.3);
+  const double now = s->objective_now().value;
+  EXPECT_DOUBLE_EQ(now, 0);
+  EXPECT_DOUBLE_EQ(now, s->finish_objective().value);
+}
+
 }  // namespace
 }  // namespace automode

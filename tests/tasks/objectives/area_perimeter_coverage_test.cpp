@@ -86,5 +86,27 @@ TEST(AreaPerimeterCoverage, MeasureScoresTheLastTick) {
   EXPECT_NEAR(m->finish().value, 1.826, 0.0005);
 }
 
+// current(): F and flags of the last observed poses (no robot: the fallbacks), finish() after T
+TEST(AreaPerimeterCoverage, CurrentEvaluatesTheLastPoses) {
+  const AreaPerimeterCoverage def({});
+  auto m = def.start(18, 2);
+  EXPECT_DOUBLE_EQ(m->current().value, 20.625);  // nothing observed: both fallbacks, 0.85/0.08 + 0.6/0.06
+  const std::vector<Pose> square = square_grid();
+  m->observe(1, square);  // no robot on the perimeter: a major failure mid-run
+  const ObjectiveResult mid = m->current();
+  EXPECT_DOUBLE_EQ(mid.value, def.evaluate(square).value);
+  EXPECT_FALSE(mid.flags.empty());
+  std::vector<Pose> all = square_grid();
+  const std::vector<Pose> circle = on_circle();
+  all.insert(all.end(), circle.begin(), circle.end());
+  m->observe(2, all);
+  const ObjectiveResult now = m->current();
+  EXPECT_DOUBLE_EQ(now.value, def.evaluate(all).value);
+  EXPECT_LT(now.value, mid.value);
+  const ObjectiveResult end = m->finish();
+  EXPECT_DOUBLE_EQ(now.value, end.value);
+  EXPECT_EQ(now.flags, end.flags);
+}
+
 }  // namespace
 }  // namespace automode

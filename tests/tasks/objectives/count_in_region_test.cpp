@@ -78,5 +78,32 @@ TEST(CountInRegion, NoTicksGivesZero) {
   EXPECT_DOUBLE_EQ(def.start(20, 0)->finish().value, 0);
 }
 
+// current(): the live value for the GUI; the sum so far mid-run, finish() after T
+TEST(CountInRegion, CurrentIsTheSumSoFarAndEqualsFinishAtTheEnd) {
+  CountInRegion def({kShelter, CountAggregate::SumOverTicks, 1});
+  auto m = def.start(2, 3);
+  EXPECT_DOUBLE_EQ(m->current().value, 0);  // no tick observed yet
+  m->observe(1, std::vector<Pose>{{0, 0, 0}, {0.1, 0, 0}});
+  EXPECT_DOUBLE_EQ(m->current().value, 2);
+  m->observe(2, std::vector<Pose>{{0, 0, 0}, {1, 1, 0}});
+  EXPECT_DOUBLE_EQ(m->current().value, 3);
+  m->observe(3, std::vector<Pose>{{1, 1, 0}, {1, 1, 0}});
+  const double now = m->current().value;
+  EXPECT_DOUBLE_EQ(now, 3);
+  EXPECT_DOUBLE_EQ(now, m->finish().value);
+}
+
+TEST(CountInRegion, CurrentOfFinalAggregatesIsTheLastTick) {
+  for (CountAggregate agg : {CountAggregate::Final, CountAggregate::FinalFraction}) {
+    CountInRegion def({kShelter, agg, 1});
+    auto m = def.start(4, 2);
+    m->observe(1, std::vector<Pose>{{0, 0, 0}, {0.1, 0, 0}, {-0.1, 0, 0}, {1, 1, 0}});
+    EXPECT_DOUBLE_EQ(m->current().value, agg == CountAggregate::Final ? 3 : 0.75);
+    m->observe(2, std::vector<Pose>{{0, 0, 0}, {1, 1, 0}, {1, 1, 0}, {1, 1, 0}});
+    EXPECT_DOUBLE_EQ(m->current().value, agg == CountAggregate::Final ? 1 : 0.25);
+    EXPECT_DOUBLE_EQ(m->current().value, m->finish().value);
+  }
+}
+
 }  // namespace
 }  // namespace automode

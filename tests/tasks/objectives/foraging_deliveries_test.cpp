@@ -40,5 +40,22 @@ TEST(ForagingDeliveries, FlagsArePerRobotAndStartFalse) {
   EXPECT_FALSE(def.in_nest({0, -0.5999}));
 }
 
+// current(): the deliveries so far, finish() after T
+TEST(ForagingDeliveries, CurrentCountsDeliveriesSoFar) {
+  const ForagingDeliveries def = vanilla();
+  auto m = def.start(1, 5);
+  EXPECT_DOUBLE_EQ(m->current().value, 0);
+  m->observe(1, std::vector<Pose>{{-0.75, 0, 0}});  // picks
+  EXPECT_DOUBLE_EQ(m->current().value, 0);
+  m->observe(2, std::vector<Pose>{{0, -0.9, 0}});   // delivers
+  EXPECT_DOUBLE_EQ(m->current().value, 1);
+  m->observe(3, std::vector<Pose>{{0.75, 0, 0}});   // picks again
+  m->observe(4, std::vector<Pose>{{0, -0.9, 0}});   // delivers again
+  EXPECT_DOUBLE_EQ(m->current().value, 2);
+  m->observe(5, std::vector<Pose>{{0, 0, 0}});
+  EXPECT_DOUBLE_EQ(m->current().value, 2);
+  EXPECT_DOUBLE_EQ(m->current().value, m->finish().value);
+}
+
 }  // namespace
 }  // namespace automode

@@ -98,5 +98,19 @@ TEST(LargestComponentCoverage, MeasureScoresTheLastTick) {
   EXPECT_DOUBLE_EQ(def.start(2, 0)->finish().value, 0);
 }
 
+// current(): F of the last observed poses (no robot: area 0), finish() after T
+TEST(LargestComponentCoverage, CurrentEvaluatesTheLastPoses) {
+  LargestComponentCoverage def({});
+  auto m = def.start(2, 2);
+  EXPECT_DOUBLE_EQ(m->current().value, 0);
+  const std::vector<Pose> apart{{-0.5, 0, 0}, {0.5, 0, 0}}, close{{-0.1, 0, 0}, {0.1, 0, 0}};
+  m->observe(1, close);
+  EXPECT_DOUBLE_EQ(m->current().value, def.evaluate(close));
+  m->observe(2, apart);
+  EXPECT_DOUBLE_EQ(m->current().value, def.evaluate(apart));
+  EXPECT_LT(m->current().value, def.evaluate(close));  // the mid-run value was a different one
+  EXPECT_DOUBLE_EQ(m->current().value, m->finish().value);
+}
+
 }  // namespace
 }  // namespace automode

@@ -28,5 +28,17 @@ TEST(MaxRegionFraction, DividesBySwarmSize) {
   EXPECT_DOUBLE_EQ(m->finish().value, 0.75);
 }
 
+// current(): the fraction at the last observed tick, finish() after T
+TEST(MaxRegionFraction, CurrentIsTheLastTickAndEqualsFinish) {
+  MaxRegionFraction def({{Circle{{0, 0}, 0.3}}});
+  auto m = def.start(4, 2);
+  EXPECT_DOUBLE_EQ(m->current().value, 0);
+  m->observe(1, std::vector<Pose>{{0, 0, 0}, {0.1, 0, 0}, {1, 0, 0}, {1, 0, 0}});
+  EXPECT_DOUBLE_EQ(m->current().value, 0.5);
+  m->observe(2, std::vector<Pose>{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 0, 0}});
+  EXPECT_DOUBLE_EQ(m->current().value, 0.25);
+  EXPECT_DOUBLE_EQ(m->current().value, m->finish().value);
+}
+
 }  // namespace
 }  // namespace automode

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <vector>
 
 namespace automode {
@@ -62,6 +63,23 @@ TEST(MeanDistanceToAllowedRobot, RegionDomainAndMeasureInterface) {
   m->observe(1, std::vector<Pose>{{5, 5, 0}});
   m->observe(2, std::vector<Pose>{{0.1, 0, 0}});
   EXPECT_GT(m->finish().value, 0.1);
+}
+
+// current(): F and flags of the last observed poses (no robot: the fallback), finish() after T
+TEST(MeanDistanceToAllowedRobot, CurrentEvaluatesTheLastPoses) {
+  const MeanDistanceToAllowedRobot def = cfa();
+  auto m = def.start(1, 2);
+  EXPECT_DOUBLE_EQ(m->current().value, 2.5);  // nothing observed: no allowed robot
+  EXPECT_EQ(m->current().flags, std::vector<std::string>{"no_allowed_robot"});
+  m->observe(1, std::vector<Pose>{{0, 0, 0}});
+  EXPECT_NEAR(m->current().value, 0.8305, 0.00005);  // tasks.md §4.3 check
+  m->observe(2, std::vector<Pose>{{0.5, 0.5, 0}});     // forbidden: fallback
+  const ObjectiveResult now = m->current();
+  EXPECT_DOUBLE_EQ(now.value, 2.5);
+  EXPECT_EQ(now.flags, std::vector<std::string>{"no_allowed_robot"});
+  const ObjectiveResult end = m->finish();
+  EXPECT_DOUBLE_EQ(now.value, end.value);
+  EXPECT_EQ(now.flags, end.flags);
 }
 
 }  // namespace
