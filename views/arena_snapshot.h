@@ -3,6 +3,7 @@
 /// simulation's thread and handed to the GUI thread by value, so painting never touches a live run.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/geometry/pose.h"
@@ -30,6 +31,7 @@ struct ArenaSnapshot {
   int total_ticks = 0;
   double time_s = 0;
   double objective = 0;  ///< F if the run ended at this tick
+  std::vector<std::string> objective_flags;  ///< flags F would carry (e.g. "major_failure")
   uint64_t seed = 0;
   std::vector<RobotSnapshot> robots;
 };

@@ -1,0 +1,67 @@
+#pragma once
+/// Notched box-and-whisker plots with R's conventions (protocol-and-analysis.md §5.3), painted with
+/// QPainter so the CLI renders them offscreen; ScoreBoxplot shows them in a widget.
+#include <QColor>
+#include <QPainter>
+#include <QString>
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "views/box_stats.h"
+
+namespace automode::views {
+
+/// wide = robots / pseudo-reality, narrow = simulation (§5.3)
+enum class BoxWidth { Wide, Narrow };
+
+struct BoxSeries {
+  QString label;  ///< consecutive series with the same label form one group, drawn side by side
+  BoxStats stats;
+  BoxWidth width = BoxWidth::Wide;
+  QColor colour = QColor(0, 114, 178);
+  int failures = 0;  ///< major failures left out of the stats: "X" marks at the top edge
+};
+
+/// A series from raw values.
+BoxSeries box_series(QString label, std::vector<double> values, BoxWidth width = BoxWidth::Wide,
+                     QColor colour = QColor(0, 114, 178));
+
+struct BoxplotOptions {
+  bool notches = true;
+  QString title;
+  QString y_label = QStringLiteral("F");
+  std::optional<double> y_min, y_max;  ///< default: the data's range
+};
+
+/// Boxes side by side in `area` (axes, tick labels, group labels below). Empty series draw axes only.
+void paint_boxplots(QPainter& painter, const QRectF& area, const std::vector<BoxSeries>& series,
+                    const BoxplotOptions& options = {});
+
+/// The scores of a run set as one box (or any series).
+class ScoreBoxplot : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ScoreBoxplot(QWidget* parent = nullptr);
+  /// one wide box of `scores`, labelled with the label set by setLabel
+  void setScores(std::vector<double> scores);
+  void setSeries(std::vector<BoxSeries> series);
+  const std::vector<BoxSeries>& series() const { return series_; }
+  void setLabel(QString label);
+  void setOptions(BoxplotOptions options);
+  const BoxplotOptions& options() const { return options_; }
+
+  QSize sizeHint() const override { return {260, 220}; }
+  QSize minimumSizeHint() const override { return {120, 100}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  std::vector<BoxSeries> series_;
+  BoxplotOptions options_;
+  QString label_ = QStringLiteral("scores");
+};
+
+}  // namespace automode::views

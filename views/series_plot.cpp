@@ -1,0 +1,101 @@
+#include "views/series_plot.h"
+
+#include <QFontMetricsF>
+#include <QPolygonF>
+#include <algorithm>
+#include <cmath>
+
+#include "views/axis_ticks.h"
+#include "views/plot_frame.h"
+
+namespace automode::views {
+
+void paint_series_plot(QPainter& p, const QRectF& area, std::span<const QPointF> points, const SeriesPlotOptions& o) {
+  double y_lo = 0, y_hi = 0, x_hi = o.duration_s;
+  bool any = false;
+  for (const QPointF& q : points) {
+    if (!std::isfinite(q.x()) || !std::isfinite(q.y())) continue;
+    y_lo = std::min(y_lo, q.y());
+    y_hi = std::max(y_hi, q.y());
+    if (o.duration_s <= 0) x_hi = std::max(x_hi, q.x());
+    any = true;
+  }
+  if (!any || y_hi <= y_lo) y_hi = y_lo + 1;
+  if (o.y_min) y_lo = *o.y_min;
+  if (o.y_max) y_hi = *o.y_max;
+  if (!(x_hi > 0)) x_hi = 1;
+  const AxisTicks xt = nice_ticks(0, x_hi, 6);
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing, true);
+  const PlotFrame frame(p, area, nice_ticks(y_lo, y_hi, 5), o.title, o.y_label, o.x_label.isEmpty() ? 1 : 2);
+  frame.paint(p);
+  const QRectF plot = frame.plot();
+  auto px = [&](double t) { return plot.left() + (t - xt.lo) / (xt.hi - xt.lo) * plot.width(); };
+
+  // x ticks and labels
+  const QFontMetricsF fm(p.font());
+  p.setPen(QColor(40, 40, 40));
+  for (double v : xt.values) {
+    const double x = px(v);
+    p.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + 4));
+    p.drawText(QRectF(x - 40, plot.bottom() + 5, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop, tick_label(v, xt.step));
+  }
+  if (!o.x_label.isEmpty())
+    p.drawText(QRectF(plot.left(), plot.bottom() + 5 + fm.height(), plot.width(), fm.height()), Qt::AlignCenter,
+               o.x_label);
+
+  QPolygonF line;
+  line.reserve(static_cast<qsizetype>(points.size()));
+  for (const QPointF& q : points)
+    if (std::isfinite(q.x()) && std::isfinite(q.y())) line << QPointF(px(q.x()), frame.yToPixel(q.y()));
+  p.setClipRect(plot.adjusted(-1, -1, 1, 1));
+  p.setPen(QPen(o.colour, 1.8));
+  p.drawPolyline(line);
+  if (!line.isEmpty()) {
+    const QPointF last = line.back();
+    p.setBrush(o.colour);
+    p.drawEllipse(last, 3, 3);
+    const QString value = QString::number(points.back().y(), 'g', 6);
+    const double w = fm.horizontalAdvance(value) + 6;
+    const double tx = std::clamp(last.x() - w - 4, plot.left() + 2, plot.right() - w - 2);
+    const double ty = std::clamp(last.y() - fm.height() - 4, plot.top() + 2, plot.bottom() - fm.height() - 2);
+    p.setPen(QColor(20, 20, 20));
+    p.drawText(QRectF(tx, ty, w, fm.height()), Qt::AlignCenter, value);
+  }
+  p.restore();
+}
+
+ObjectivePlot::ObjectivePlot(QWidget* parent) : QWidget(parent) {}
+
+void ObjectivePlot::clear() {
+  series_.clear();
+  update();
+}
+
+void ObjectivePlot::append(double t, double value) {
+  if (!series_.empty() && t < series_.back().x()) series_.clear();
+  series_.emplace_back(t, value);
+  update();
+}
+
+void ObjectivePlot::setSeries(std::vector<QPointF> series) {
+  series_ = std::move(series);
+  update();
+}
+
+void ObjectivePlot::setDuration(double seconds) {
+  options_.duration_s = seconds > 0 && std::isfinite(seconds) ? seconds : 0;
+  update();
+}
+
+void ObjectivePlot::setOptions(SeriesPlotOptions options) {
+  options_ = std::move(options);
+  update();
+}
+
+void ObjectivePlot::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  paint_series_plot(p, QRectF(rect()), series_, options_);
+}
+
+}  // namespace automode::views
