@@ -1,0 +1,216 @@
+#include "app/playback_controller.h"
+
+#include <chrono>
+
+namespace automode::studio {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+PlaybackController::PlaybackController(QObject* parent) : QObject(parent) {}
+
+PlaybackController::~PlaybackController() { stopThread(); }
+
+void PlaybackController::stopThread() {
+  {
+    std::lock_guard lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  quit_ = false;
+}
+
+void PlaybackController::startThread() { thread_ = std::thread([this] { runLoop(); }); }
+
+bool PlaybackController::load(std::shared_ptr<const World> world, std::shared_ptr<const Design> design, uint64_t seed,
+                              QString* error) {
+  const bool was_playing = playing_.load();
+  stopThread();
+  playing_ = false;
+  if (was_playing) emit playingChanged(false);
+  auto sim = Simulation::create(*world, *design, seed);
+  if (!sim) {
+    if (error) *error = QString::fromStdString(sim.error().message);
+    sim_.reset();
+    return false;
+  }
+  world_ = std::move(world);
+  design_ = std::move(design);
+  sim_ = std::move(*sim);
+  seed_ = seed;
+  total_ticks_ = sim_->total_ticks();
+  tick_s_ = world_->task.tick_s;
+  finished_ = false;
+  tick_ = 0;
+  pending_steps_ = 0;
+  final_score_ = 0;
+  rtf_ = 0;
+  {
+    std::lock_guard lock(mutex_);
+    history_ = PlaybackHistory{};
+    history_.robots = static_cast<int>(sim_->poses().size());
+    const size_t frames = static_cast<size_t>(total_ticks_) + 1;
+    history_.poses.reserve(frames * history_.robots);
+    history_.states.reserve(frames * history_.robots);
+    history_.objective.reserve(frames);
+    recordFrame();
+    latest_ = views::take_snapshot(*sim_, tick_s_);
+    snapshot_fresh_ = true;
+  }
+  startThread();
+  return true;
+}
+
+void PlaybackController::reset() {
+  if (world_ && design_) load(world_, design_, seed_);
+}
+
+void PlaybackController::play() {
+  if (!sim_ || finished_) return;
+  playing_ = true;
+  ++pacing_epoch_;
+  wake_.notify_all();
+  emit playingChanged(true);
+}
+
+void PlaybackController::pause() {
+  if (!playing_.exchange(false)) return;
+  wake_.notify_all();
+  emit playingChanged(false);
+}
+
+void PlaybackController::stepOnce() {
+  if (!sim_ || finished_) return;
+  pause();
+  {
+    std::lock_guard lock(mutex_);
+    ++pending_steps_;
+  }
+  wake_.notify_all();
+}
+
+void PlaybackController::setSpeed(double factor) {
+  speed_ = factor < 0 ? kMaxSpeed : factor;
+  ++pacing_epoch_;
+  wake_.notify_all();
+}
+
+void PlaybackController::recordFrame() {
+  const auto poses = sim_->poses();
+  const auto states = sim_->states();
+  history_.poses.insert(history_.poses.end(), poses.begin(), poses.end());
+  history_.states.insert(history_.states.end(), states.begin(), states.end());
+  history_.objective.push_back(sim_->objective_now().value);
+}
+
+void PlaybackController::advance() {
+  sim_->step();  // only the run thread touches the live run while the thread exists
+  std::lock_guard lock(mutex_);
+  recordFrame();
+  tick_ = sim_->tick();
+  // a single step always shows its result; while playing only when the view asked and wants pictures
+  if (snapshot_wanted_.load() && (visualisation_.load() || !playing_.load())) {
+    latest_ = views::take_snapshot(*sim_, tick_s_);
+    snapshot_wanted_ = false;
+    snapshot_fresh_ = true;
+  }
+  if (sim_->tick() >= total_ticks_) {
+    finished_ = true;
+    playing_ = false;
+    latest_ = views::take_snapshot(*sim_, tick_s_);
+    snapshot_fresh_ = true;
+    final_score_ = sim_->objective_now().value;
+    const double score = final_score_.load();
+    QMetaObject::invokeMethod(this, [this, score] {
+      emit playingChanged(false);
+      emit runFinished(score);
+    }, Qt::QueuedConnection);
+  }
+}
+
+void PlaybackController::runLoop() {
+  int epoch = -1;
+  Clock::time_point anchor_time, window_time;
+  int anchor_tick = 0, window_tick = 0;
+  while (true) {
+    bool single = false;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return quit_ || pending_steps_ > 0 || (playing_.load() && !finished_.load()); });
+      if (quit_) return;
+      if (pending_steps_ > 0) {
+        --pending_steps_;
+        single = true;
+      }
+    }
+    if (single) {
+      if (!finished_) advance();
+      epoch = -1;
+      continue;
+    }
+    if (epoch != pacing_epoch_.load()) {  // speed or play state changed: pace from here
+      epoch = pacing_epoch_.load();
+      anchor_time = window_time = Clock::now();
+      anchor_tick = window_tick = tick_.load();
+    }
+    const double speed = speed_.load();
+    if (speed != kMaxSpeed) {
+      const double due = anchor_tick + speed * seconds_since(anchor_time) / tick_s_;
+      if (tick_.load() + 1 > due) {  // ahead of the clock: sleep until the next tick is due
+        const double wait_s = (tick_.load() + 1 - due) * tick_s_ / speed;
+        std::unique_lock lock(mutex_);
+        wake_.wait_for(lock, std::chrono::duration<double>(std::min(wait_s, 0.02)));
+        continue;
+      }
+    }
+    advance();
+    const double window = seconds_since(window_time);
+    if (window >= 0.5) {
+      rtf_ = (tick_.load() - window_tick) * tick_s_ / window;
+      window_time = Clock::now();
+      window_tick = tick_.load();
+    }
+  }
+}
+
+bool PlaybackController::takeSnapshot(views::ArenaSnapshot& out) {
+  std::lock_guard lock(mutex_);
+  snapshot_wanted_ = true;
+  if (!snapshot_fresh_) return false;
+  out = latest_;
+  snapshot_fresh_ = false;
+  return true;
+}
+
+int PlaybackController::historyFrames() const {
+  std::lock_guard lock(mutex_);
+  return history_.frames();
+}
+
+std::vector<double> PlaybackController::objectiveHistory() const {
+  std::lock_guard lock(mutex_);
+  return history_.objective;
+}
+
+bool PlaybackController::historySnapshot(int tick, views::ArenaSnapshot& out) const {
+  std::lock_guard lock(mutex_);
+  if (tick < 0 || tick >= history_.frames()) return false;
+  const int n = history_.robots;
+  out = views::ArenaSnapshot{};
+  out.tick = tick;
+  out.total_ticks = total_ticks_;
+  out.time_s = tick * tick_s_;
+  out.objective = history_.objective[tick];
+  out.seed = seed_;
+  out.robots.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out.robots[i].pose = history_.poses[static_cast<size_t>(tick) * n + i];
+    out.robots[i].state = history_.states[static_cast<size_t>(tick) * n + i];
+  }
+  return true;
+}
+
+}  // namespace automode::studio

@@ -1,0 +1,110 @@
+#pragma once
+/// Plays one run of a design on its own thread for the arena view: play, pause, single step,
+/// reset, a speed factor (or as fast as possible), and a history of every tick for scrubbing.
+/// The GUI thread never touches the live Simulation: it asks for snapshots and reads the history.
+#include <QObject>
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "simulation/design.h"
+#include "simulation/simulation.h"
+#include "simulation/world.h"
+#include "views/arena_snapshot.h"
+
+namespace automode::studio {
+
+/// The run's pose, state and objective at every tick so far (index = tick).
+struct PlaybackHistory {
+  int robots = 0;
+  std::vector<Pose> poses;      ///< tick-major: poses[tick·robots + i]
+  std::vector<int> states;
+  std::vector<double> objective;
+  int frames() const { return static_cast<int>(objective.size()); }
+};
+
+class PlaybackController : public QObject {
+  Q_OBJECT
+ public:
+  /// 0 means "as fast as possible"
+  static constexpr double kMaxSpeed = 0;
+
+  explicit PlaybackController(QObject* parent = nullptr);
+  ~PlaybackController() override;
+
+  /// Stops any run and places the swarm for `seed` (paused at tick 0); the error says why placement failed.
+  bool load(std::shared_ptr<const World> world, std::shared_ptr<const Design> design, uint64_t seed, QString* error = nullptr);
+  void play();
+  void pause();
+  /// one tick while paused
+  void stepOnce();
+  /// back to tick 0 with the same seed
+  void reset();
+  /// simulated seconds per wall second; kMaxSpeed for unpaced
+  void setSpeed(double factor);
+  double speed() const { return speed_.load(); }
+  /// off: no snapshots are taken while playing (the paper's "visualisation off", for speed)
+  void setVisualisation(bool on) { visualisation_ = on; }
+  bool visualisation() const { return visualisation_; }
+
+  bool loaded() const { return static_cast<bool>(sim_); }
+  bool playing() const { return playing_.load(); }
+  bool finished() const { return finished_.load(); }
+  int tick() const { return tick_.load(); }
+  int totalTicks() const { return total_ticks_; }
+  uint64_t seed() const { return seed_; }
+  /// F at the end of the run (valid once finished())
+  double finalScore() const { return final_score_.load(); }
+  /// simulated seconds per wall second over the last half second of playing
+  double measuredRealTimeFactor() const { return rtf_.load(); }
+
+  /// Latest full snapshot, and asks the run thread for a fresh one. Returns false if nothing new.
+  bool takeSnapshot(views::ArenaSnapshot& out);
+  /// Snapshot rebuilt from the history at `tick` (poses, states, objective; no sensor overlays).
+  bool historySnapshot(int tick, views::ArenaSnapshot& out) const;
+  int historyFrames() const;
+  /// F at every tick simulated so far
+  std::vector<double> objectiveHistory() const;
+
+ signals:
+  /// emitted (queued to the GUI thread) when the run reaches its last tick
+  void runFinished(double score);
+  void playingChanged(bool playing);
+
+ private:
+  void stopThread();
+  void startThread();
+  void runLoop();
+  void advance();  ///< one tick, with history and snapshot; run thread only (or GUI while the thread waits)
+  void recordFrame();
+
+  std::shared_ptr<const World> world_;
+  std::shared_ptr<const Design> design_;
+  std::unique_ptr<Simulation> sim_;
+  uint64_t seed_ = 0;
+  int total_ticks_ = 0;
+  double tick_s_ = 0.1;
+
+  std::thread thread_;
+  mutable std::mutex mutex_;  ///< guards sim_ stepping, latest_, history_
+  std::condition_variable wake_;
+  bool quit_ = false;
+  int pending_steps_ = 0;
+  std::atomic<bool> playing_{false};
+  std::atomic<bool> finished_{false};
+  std::atomic<bool> visualisation_{true};
+  std::atomic<bool> snapshot_wanted_{true};
+  std::atomic<bool> snapshot_fresh_{false};
+  std::atomic<double> speed_{1.0};
+  std::atomic<double> rtf_{0};
+  std::atomic<double> final_score_{0};
+  std::atomic<int> tick_{0};
+  std::atomic<int> pacing_epoch_{0};  ///< bumped when speed or play state changes: restart pacing
+  views::ArenaSnapshot latest_;
+  PlaybackHistory history_;
+};
+
+}  // namespace automode::studio
