@@ -1,0 +1,282 @@
+#include "app/design_panel.h"
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <chrono>
+#include <climits>
+#include <nlohmann/json.hpp>
+
+#include "app/design_runner.h"
+#include "app/duration_format.h"
+#include "simulation/evaluation.h"
+
+namespace automode::studio {
+
+namespace {
+QString file_safe(QString s) {
+  s = s.trimmed();
+  s.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "_");
+  return s.isEmpty() ? QStringLiteral("task") : s;
+}
+}  // namespace
+
+bool task_json_maximises(const std::string& task_json) {
+  const auto j = nlohmann::json::parse(task_json, nullptr, false);
+  if (!j.is_object() || !j.contains("objective") || !j["objective"].is_object()) return true;
+  const auto& d = j["objective"].contains("direction") ? j["objective"]["direction"] : nlohmann::json();
+  return !(d.is_string() && d.get<std::string>() == "min");
+}
+
+QString DesignPanel::defaultOutputDirectory(const QString& method, const QString& task_id, const QDateTime& when) {
+  return QStringLiteral("runs/%1-%2-%3").arg(method, file_safe(task_id), when.toString("yyyyMMdd-HHmmss"));
+}
+
+DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignRunner(this)) {
+  method_ = new QComboBox;
+  method_->setObjectName("method");
+  method_->addItems({"vanilla", "chocolate", "evostick"});
+  method_->setCurrentText("chocolate");
+  budget_ = new QSpinBox;
+  budget_->setObjectName("budget");
+  budget_->setRange(1, 100000000);
+  budget_->setSingleStep(1000);
+  budget_->setValue(5000);
+  seed_ = new QSpinBox;
+  seed_->setObjectName("seed");
+  seed_->setRange(1, INT_MAX);  // the CLI's range: 1 … 2^31 − 1
+  seed_->setValue(1);
+  jobs_ = new QSpinBox;
+  jobs_->setObjectName("jobs");
+  jobs_->setRange(1, 1024);
+  jobs_->setValue(default_jobs());
+  dir_ = new QLineEdit;
+  dir_->setObjectName("outputDirectory");
+  choose_ = new QPushButton(tr("…"));
+  choose_->setToolTip(tr("Choose where the design directory goes"));
+  auto* dir_row = new QHBoxLayout;
+  dir_row->addWidget(dir_, 1);
+  dir_row->addWidget(choose_);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Method"), method_);
+  form->addRow(tr("Budget (simulations)"), budget_);
+  form->addRow(tr("Seed"), seed_);
+  form->addRow(tr("Threads"), jobs_);
+  form->addRow(tr("Output"), dir_row);
+
+  start_ = new QPushButton(tr("Start"));
+  start_->setObjectName("start");
+  cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setObjectName("cancel");
+  resume_ = new QPushButton(tr("Resume…"));
+  resume_->setObjectName("resume");
+  load_ = new QPushButton(tr("Load result"));
+  load_->setObjectName("loadResult");
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(start_);
+  buttons->addWidget(cancel_);
+  buttons->addWidget(resume_);
+  buttons->addWidget(load_);
+
+  progress_ = new QProgressBar;
+  progress_->setObjectName("progress");
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  auto label = [](const char* name) {
+    auto* l = new QLabel;
+    l->setObjectName(name);
+    return l;
+  };
+  runs_ = label("runs");
+  rate_label_ = label("rate");
+  eta_ = label("eta");
+  iteration_ = label("iteration");
+  alive_ = label("alive");
+  best_ = label("best");
+  status_ = label("status");
+  status_->setWordWrap(true);
+  auto* figures = new QFormLayout;
+  figures->addRow(tr("Simulations"), runs_);
+  figures->addRow(tr("Rate"), rate_label_);
+  figures->addRow(tr("ETA"), eta_);
+  figures->addRow(tr("Iteration"), iteration_);
+  figures->addRow(tr("Alive"), alive_);
+  figures->addRow(tr("Best so far"), best_);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addLayout(figures);
+  layout->addWidget(status_);
+  layout->addStretch(1);
+
+  connect(start_, &QPushButton::clicked, this, [this] { start(); });
+  connect(cancel_, &QPushButton::clicked, this, &DesignPanel::cancel);
+  connect(resume_, &QPushButton::clicked, this, &DesignPanel::chooseResume);
+  connect(load_, &QPushButton::clicked, this, &DesignPanel::loadResult);
+  connect(choose_, &QPushButton::clicked, this, &DesignPanel::chooseDirectory);
+  connect(dir_, &QLineEdit::textEdited, this, [this] { dir_edited_ = true; });
+  connect(method_, &QComboBox::currentTextChanged, this, &DesignPanel::refreshDefaultDirectory);
+  connect(runner_, &DesignRunner::progress, this, &DesignPanel::onProgress);
+  connect(runner_, &DesignRunner::finished, this, &DesignPanel::onFinished);
+  connect(runner_, &DesignRunner::failed, this, [this](const QString& m) {
+    status_->setText(tr("Failed: %1").arg(m));
+    updateButtons();
+  });
+  connect(runner_, &DesignRunner::cancelled, this, [this] {
+    status_->setText(tr("Cancelled: resume %1 to finish it").arg(runner_->dir()));
+    updateButtons();
+  });
+  refreshDefaultDirectory();
+  updateButtons();
+}
+
+DesignPanel::~DesignPanel() = default;
+
+void DesignPanel::setTask(const QString& task_id, const QString& task_json) {
+  task_id_ = task_id;
+  task_json_ = task_json;
+  refreshDefaultDirectory();
+  updateButtons();
+}
+
+void DesignPanel::setMethod(const QString& method) { method_->setCurrentText(method); }
+void DesignPanel::setBudget(long budget) { budget_->setValue(static_cast<int>(std::min<long>(budget, INT_MAX))); }
+void DesignPanel::setSeed(quint64 seed) { seed_->setValue(static_cast<int>(std::min<quint64>(seed, INT_MAX))); }
+void DesignPanel::setJobs(int jobs) { jobs_->setValue(jobs); }
+void DesignPanel::setOutputDirectory(const QString& dir) {
+  dir_->setText(dir);
+  dir_edited_ = true;
+}
+QString DesignPanel::outputDirectory() const { return dir_->text().trimmed(); }
+bool DesignPanel::running() const { return runner_->running(); }
+
+double DesignPanel::now() const {
+  if (clock_) return clock_();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void DesignPanel::refreshDefaultDirectory() {
+  if (!dir_edited_) dir_->setText(defaultOutputDirectory(method_->currentText(), task_id_, QDateTime::currentDateTime()));
+}
+
+bool DesignPanel::start() {
+  if (task_json_.isEmpty()) {
+    status_->setText(tr("Choose a task first"));
+    return false;
+  }
+  refreshDefaultDirectory();  // a fresh timestamp for a default directory
+  DesignSettings s;
+  s.method = method_->currentText().toStdString();
+  s.task_name = task_id_.toStdString();
+  s.task_text = task_json_.toStdString();
+  s.budget = budget_->value();
+  s.seed = static_cast<uint64_t>(seed_->value());
+  s.version = AUTOMODE_VERSION;
+  if (!runner_->start(s, outputDirectory(), jobs_->value())) {
+    status_->setText(tr("Cannot start: %1").arg(runner_->lastError()));
+    return false;
+  }
+  began();
+  return true;
+}
+
+bool DesignPanel::resumeDirectory(const QString& dir) {
+  if (!runner_->resume(dir, jobs_->value())) {
+    status_->setText(tr("Cannot resume: %1").arg(runner_->lastError()));
+    return false;
+  }
+  began();
+  return true;
+}
+
+void DesignPanel::began() {
+  const DesignSettings& s = runner_->settings();
+  rate_.reset();
+  rate_.add(now(), 0);
+  progress_->setRange(0, static_cast<int>(std::min<long>(s.budget, INT_MAX)));
+  progress_->setValue(0);
+  runs_->setText(tr("0 / %1").arg(s.budget));
+  rate_label_->setText("–");
+  eta_->setText("–");
+  iteration_->setText("–");
+  alive_->setText("–");
+  best_->setText("–");
+  status_->setText(tr("%1 on %2 in %3").arg(QString::fromStdString(s.method), QString::fromStdString(s.task_name), runner_->dir()));
+  updateButtons();
+}
+
+bool DesignPanel::maximises() const { return task_json_maximises(runner_->settings().task_text); }
+
+void DesignPanel::onProgress(const DesignProgress& p) {
+  progress_->setRange(0, static_cast<int>(std::min<long>(p.budget, INT_MAX)));
+  progress_->setValue(static_cast<int>(std::min<long>(p.runs_done, INT_MAX)));
+  runs_->setText(tr("%1 / %2").arg(p.runs_done).arg(p.budget));
+  rate_.add(now(), p.runs_done);
+  const double r = rate_.rate();
+  rate_label_->setText(r > 0 ? tr("%1 simulations/s").arg(r, 0, 'f', r < 10 ? 1 : 0) : QStringLiteral("–"));
+  const auto eta = rate_.eta(p.budget - p.runs_done);
+  eta_->setText(eta ? format_hms(*eta) : QStringLiteral("–"));
+  const bool evostick = runner_->settings().method == "evostick";
+  iteration_->setText(p.iteration > 0 ? (evostick ? tr("generation %1") : tr("%1")).arg(p.iteration) : QStringLiteral("–"));
+  alive_->setText(p.alive > 0 ? QString::number(p.alive) : QStringLiteral("–"));
+  if (p.has_best) {
+    const double score = maximises() ? -p.best_mean_cost : p.best_mean_cost;
+    best_->setText(tr("mean F %1").arg(score, 0, 'g', 6));
+  }
+}
+
+void DesignPanel::onFinished(const QString& text, double cost, const QString& dir) {
+  result_ = text;
+  const double score = maximises() ? -cost : cost;
+  best_->setText(tr("mean F %1").arg(score, 0, 'g', 6));
+  eta_->setText(format_hms(0));
+  progress_->setValue(progress_->maximum());
+  status_->setText(tr("Finished: %1/design.json").arg(dir));
+  updateButtons();
+  emit designFinished(text, score, dir);
+}
+
+void DesignPanel::loadResult() {
+  if (!result_.isEmpty()) emit designLoaded(result_);
+}
+
+void DesignPanel::cancel() {
+  if (!runner_->running()) return;
+  runner_->cancel();
+  status_->setText(tr("Cancelling after the runs in flight…"));
+  cancel_->setEnabled(false);
+}
+
+void DesignPanel::updateButtons() {
+  const bool busy = runner_->running();
+  start_->setEnabled(!busy && !task_json_.isEmpty());
+  cancel_->setEnabled(busy);
+  resume_->setEnabled(!busy);
+  load_->setEnabled(!busy && !result_.isEmpty());
+  for (QWidget* w : std::initializer_list<QWidget*>{method_, budget_, seed_, jobs_, dir_, choose_}) w->setEnabled(!busy);
+}
+
+void DesignPanel::chooseDirectory() {
+  const QString parent = QFileDialog::getExistingDirectory(this, tr("Where the design directory goes"), QStringLiteral("runs"));
+  if (parent.isEmpty()) return;
+  const QString name = QFileInfo(defaultOutputDirectory(method_->currentText(), task_id_, QDateTime::currentDateTime())).fileName();
+  setOutputDirectory(parent + "/" + name);
+}
+
+void DesignPanel::chooseResume() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Resume a design directory"), QStringLiteral("runs"));
+  if (!dir.isEmpty()) resumeDirectory(dir);
+}
+
+}  // namespace automode::studio

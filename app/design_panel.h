@@ -1,0 +1,102 @@
+#pragma once
+/// Automatic design from the studio: method, budget, seed, threads and output directory; Start,
+/// Cancel and Resume; live simulations done / budget, rate, ETA, iteration, alive candidates and
+/// the best so far; "Load result" hands the finished design to the editor.
+#include <QDateTime>
+#include <QWidget>
+#include <functional>
+
+#include "app/rate_estimator.h"
+#include "core/design/design_job.h"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace automode::studio {
+
+class DesignRunner;
+
+class DesignPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit DesignPanel(QWidget* parent = nullptr);
+  ~DesignPanel() override;
+
+  /// the task new designs run on: its id (or file) and its JSON, stored in settings.json
+  void setTask(const QString& task_id, const QString& task_json);
+  void setMethod(const QString& method);  ///< vanilla, chocolate or evostick
+  void setBudget(long budget);
+  void setSeed(quint64 seed);
+  void setJobs(int jobs);
+  void setOutputDirectory(const QString& dir);
+  QString outputDirectory() const;
+  /// seconds on a monotonic scale for the rate and ETA (tests inject one); default steady_clock
+  void setClock(std::function<double()> clock) { clock_ = std::move(clock); }
+
+  DesignRunner& runner() { return *runner_; }
+  bool running() const;
+  /// the last finished design's text (empty if none)
+  QString resultDesign() const { return result_; }
+
+  /// runs/<method>-<task>-<yyyyMMdd-HHmmss>
+  static QString defaultOutputDirectory(const QString& method, const QString& task_id, const QDateTime& when);
+
+ public slots:
+  /// Start: false, with the reason shown, when refused (budget below the minimum, directory exists…)
+  bool start();
+  /// Resume of an interrupted (or finished) design directory
+  bool resumeDirectory(const QString& dir);
+  void cancel();
+  /// emits designLoaded with the last finished design
+  void loadResult();
+
+ signals:
+  void designLoaded(const QString& design_text);
+  /// a design finished: its text, mean score over its instances and directory
+  void designFinished(const QString& design_text, double mean_score, const QString& dir);
+
+ private:
+  void onProgress(const DesignProgress& p);
+  void onFinished(const QString& text, double cost, const QString& dir);
+  void began();
+  void updateButtons();
+  void refreshDefaultDirectory();
+  void chooseDirectory();
+  void chooseResume();
+  double now() const;
+  bool maximises() const;  ///< of the running (or last) job's task
+
+  DesignRunner* runner_;
+  std::function<double()> clock_;
+  RateEstimator rate_;
+  QString task_id_, task_json_, result_;
+  bool dir_edited_ = false;
+
+  QComboBox* method_;
+  QSpinBox* budget_;
+  QSpinBox* seed_;
+  QSpinBox* jobs_;
+  QLineEdit* dir_;
+  QPushButton* choose_;
+  QPushButton* start_;
+  QPushButton* cancel_;
+  QPushButton* resume_;
+  QPushButton* load_;
+  QProgressBar* progress_;
+  QLabel* runs_;
+  QLabel* rate_label_;
+  QLabel* eta_;
+  QLabel* iteration_;
+  QLabel* alive_;
+  QLabel* best_;
+  QLabel* status_;
+};
+
+/// true unless the task's JSON says "direction": "min" (design.json's convention)
+bool task_json_maximises(const std::string& task_json);
+
+}  // namespace automode::studio
