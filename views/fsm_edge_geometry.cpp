@@ -1,0 +1,71 @@
+#include "views/fsm_edge_geometry.h"
+
+#include <QLineF>
+
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace automode::views {
+
+namespace {
+
+constexpr double kArrowLength = 12;
+constexpr double kArrowHalfWidth = 5;
+
+// the point where the ray from centre towards `toward` leaves the ellipse of size
+QPointF ellipse_border(QPointF centre, QSizeF size, QPointF toward) {
+  const QPointF d = toward - centre;
+  const double a = size.width() / 2, b = size.height() / 2;
+  const double k = std::hypot(d.x() / a, d.y() / b);
+  if (k < 1e-9) return centre + QPointF(a, 0);
+  return centre + d / k;
+}
+
+QPointF unit(QPointF v, QPointF fallback) {
+  const double n = std::hypot(v.x(), v.y());
+  return n < 1e-9 ? fallback : v / n;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> edge_bends(const Pfsm& fsm) {
+  std::vector<std::vector<double>> bends(fsm.states.size());
+  // edges of each ordered pair, in state/edge order
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> by_pair;
+  for (size_t i = 0; i < fsm.states.size(); ++i) {
+    bends[i].assign(fsm.states[i].edges.size(), 0.0);
+    for (size_t j = 0; j < fsm.states[i].edges.size(); ++j)
+      by_pair[{static_cast<int>(i), fsm.states[i].edges[j].target}].push_back({static_cast<int>(i), static_cast<int>(j)});
+  }
+  for (const auto& [pair, edges] : by_pair) {
+    const bool both_ways = by_pair.count({pair.second, pair.first}) > 0;
+    const double n = static_cast<double>(edges.size());
+    for (size_t k = 0; k < edges.size(); ++k) {
+      const double bend = both_ways ? (k + 1) * kEdgeBendStep : (k - (n - 1) / 2) * kEdgeBendStep;
+      const auto [i, j] = edges[k];
+      if (i >= 0 && i < static_cast<int>(bends.size()) && j < static_cast<int>(bends[i].size())) bends[i][j] = bend;
+    }
+  }
+  return bends;
+}
+
+EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size, double bend) {
+  const QPointF dir = unit(to - from, QPointF(1, 0));
+  const QPointF left(dir.y(), -dir.x());  // y down: the left of the direction of travel
+  // a quadratic's apex lies halfway to its control point
+  const QPointF control = (from + to) / 2 + left * (2 * bend);
+  const QPointF start = ellipse_border(from, from_size, control);
+  const QPointF tip = ellipse_border(to, to_size, control);
+  EdgeShape shape;
+  shape.path.moveTo(start);
+  shape.path.quadTo(control, tip);
+  const QPointF back = unit(tip - control, dir);
+  const QPointF side(-back.y(), back.x());
+  const QPointF base = tip - back * kArrowLength;
+  shape.arrow << tip << base + side * kArrowHalfWidth << base - side * kArrowHalfWidth;
+  shape.label = 0.25 * start + 0.5 * control + 0.25 * tip;
+  return shape;
+}
+
+}  // namespace automode::views

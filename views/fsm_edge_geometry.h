@@ -1,0 +1,32 @@
+#pragma once
+/// Where the FSM canvas draws a transition: a straight or bent quadratic curve between two
+/// elliptical nodes, with its arrow tip and label anchor. Pure geometry, no scene.
+#include <QPainterPath>
+#include <QPointF>
+#include <QPolygonF>
+#include <QSizeF>
+#include <vector>
+
+#include "core/fsm/pfsm.h"
+
+namespace automode::views {
+
+/// Distance between two curves joining the same pair of states.
+inline constexpr double kEdgeBendStep = 36;
+
+/// Sideways offset of every edge, indexed [state][edge]: 0 (straight) for a lone edge; when the
+/// two states are joined both ways every edge bends to its own left, k-th one further out, so
+/// the two directions separate; several edges one way fan out symmetrically.
+std::vector<std::vector<double>> edge_bends(const Pfsm& fsm);
+
+struct EdgeShape {
+  QPainterPath path;    ///< from the source node's border to the arrow tip
+  QPolygonF arrow;      ///< the arrow head
+  QPointF label;        ///< the middle of the curve
+};
+
+/// The curve from the node at `from` (ellipse of size from_size) to the node at `to`, bent by
+/// `bend` to the left of the direction of travel (y down).
+EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size, double bend);
+
+}  // namespace automode::views
