@@ -130,7 +130,7 @@ void paint_robots(QPainter& p, const ArenaTransform& t, const ArenaSnapshot& s, 
     for (size_t i = 0; i < trails.size(); ++i) {
       QColor c = i < s.robots.size() ? state_colour(s.robots[i].state) : QColor(60, 60, 60);
       c.setAlpha(150);
-      p.setPen(cosmetic(c, 1.2));
+      p.setPen(cosmetic(c, 1.0));  // width 1: the raster engine's fast cosmetic stroker (thicker costs ~50x)
       p.drawPolyline(trails[i]);
     }
   }
@@ -144,7 +144,7 @@ void paint_robots(QPainter& p, const ArenaTransform& t, const ArenaSnapshot& s, 
         }
   }
   if (overlays.proximity_rays) {
-    p.setPen(cosmetic(QColor(220, 30, 30, 220), 1.2));
+    p.setPen(cosmetic(QColor(220, 30, 30, 220), 1.0));
     for (const RobotSnapshot& r : s.robots)
       for (int k = 0; k < 8; ++k) {
         const double reading = std::clamp(r.proximity[static_cast<size_t>(k)], 0.0, 1.0);
