@@ -1,0 +1,217 @@
+#include "views/fsm_editor.h"
+
+#include <QAction>
+#include <QFileInfo>
+#include <QImage>
+#include <QLabel>
+#include <QPainter>
+#include <QSaveFile>
+#include <QSettings>
+#include <QSplitter>
+#include <QSvgGenerator>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+#include "core/fsm/fsm_reader.h"
+#include "views/fsm_canvas.h"
+#include "views/fsm_document.h"
+#include "views/fsm_file.h"
+#include "views/fsm_inspector.h"
+#include "views/fsm_layout.h"
+#include "views/fsm_palette.h"
+#include "views/fsm_text_pane.h"
+
+namespace automode::views {
+
+namespace {
+
+constexpr char kRecentKey[] = "recentFiles";
+constexpr double kPngScale = 2;
+
+QSettings studio_settings() { return QSettings("AutoMoDe", "Studio"); }
+
+}  // namespace
+
+FsmEditor::FsmEditor(QWidget* parent) : QWidget(parent), document_(new FsmDocument(this)) {
+  palette_ = new FsmPalette(this);
+  canvas_ = new FsmCanvas(document_, this);
+  inspector_ = new FsmInspector(document_, this);
+  text_ = new FsmTextPane(document_, this);
+  message_ = new QLabel(this);
+  message_->setWordWrap(true);
+  message_->setStyleSheet("color: #b00020;");
+
+  auto* row = new QSplitter(Qt::Horizontal, this);
+  row->addWidget(palette_);
+  row->addWidget(canvas_);
+  row->addWidget(inspector_);
+  row->setStretchFactor(0, 0);
+  row->setStretchFactor(1, 1);
+  row->setStretchFactor(2, 0);
+  auto* column = new QSplitter(Qt::Vertical, this);
+  column->addWidget(row);
+  column->addWidget(text_);
+  column->setStretchFactor(0, 1);
+  column->setStretchFactor(1, 0);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(column, 1);
+  layout->addWidget(message_);
+
+  // actions
+  QUndoStack* stack = document_->undoStack();
+  undo_ = stack->createUndoAction(this, tr("&Undo"));
+  undo_->setShortcut(QKeySequence("Ctrl+Z"));
+  redo_ = stack->createRedoAction(this, tr("&Redo"));
+  redo_->setShortcut(QKeySequence("Ctrl+Shift+Z"));
+  delete_ = new QAction(tr("&Delete"), this);
+  delete_->setShortcuts({QKeySequence(Qt::Key_Delete), QKeySequence(Qt::Key_Backspace)});
+  delete_->setEnabled(false);
+  layout_ = new QAction(tr("Auto &layout"), this);
+  layout_->setShortcut(QKeySequence("Ctrl+Shift+L"));
+  for (QAction* a : {undo_, redo_, delete_, layout_}) a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  addAction(undo_);
+  addAction(redo_);
+  addAction(layout_);
+  // Delete only on the canvas: in the text and the spin boxes it edits text
+  canvas_->addAction(delete_);
+  connect(delete_, &QAction::triggered, canvas_, &FsmCanvas::deleteSelection);
+  connect(layout_, &QAction::triggered, this, [this] {
+    QString error;
+    document_->autoLayout(&error);
+  });
+
+  // selection: canvas → inspector, and back when the inspector moves the shown state
+  connect(canvas_, &FsmCanvas::stateSelected, this, [this](int s) {
+    inspector_->showState(s);
+    delete_->setEnabled(true);
+  });
+  connect(canvas_, &FsmCanvas::edgeSelected, this, [this](int s, int e) {
+    inspector_->showEdge(s, e);
+    delete_->setEnabled(true);
+  });
+  connect(canvas_, &FsmCanvas::selectionCleared, this, [this] {
+    inspector_->clear();
+    delete_->setEnabled(false);
+  });
+  connect(inspector_, &FsmInspector::selectionRequested, this,
+          [this](int s, int e) { e < 0 ? canvas_->selectState(s) : canvas_->selectEdge(s, e); });
+
+  // palette
+  canvas_->setCurrentBehaviour(palette_->currentBehaviour());
+  canvas_->setCurrentCondition(palette_->currentCondition());
+  connect(palette_, &FsmPalette::currentBehaviourChanged, canvas_, &FsmCanvas::setCurrentBehaviour);
+  connect(palette_, &FsmPalette::currentConditionChanged, canvas_, &FsmCanvas::setCurrentCondition);
+  connect(palette_, &FsmPalette::behaviourActivated, this, [this](int behaviour) {
+    if (document_->addState(behaviour, canvas_->freePosition())) canvas_->selectState(document_->stateCount() - 1);
+  });
+
+  connect(document_, &FsmDocument::refused, this, &FsmEditor::showMessage);
+  connect(document_, &FsmDocument::changed, this, [this] {
+    message_->clear();
+    emit designChanged(canonical());
+  });
+}
+
+QString FsmEditor::canonical() const { return document_->canonical(); }
+QString FsmEditor::message() const { return message_->text(); }
+bool FsmEditor::isModified() const { return !document_->undoStack()->isClean(); }
+
+void FsmEditor::showMessage(const QString& message) { message_->setText(message); }
+
+bool FsmEditor::fail(const QString& message, QString* error) {
+  if (error) *error = message;
+  showMessage(message);
+  return false;
+}
+
+void FsmEditor::setCurrentFile(const QString& path) {
+  current_file_ = path;
+  document_->undoStack()->setClean();
+  addRecentFile(path);
+  emit currentFileChanged(path);
+}
+
+bool FsmEditor::openFile(const QString& path, QString* error) {
+  FsmFileContent content;
+  QString message;
+  if (!load_fsm_file(path, &content, &message)) return fail(message, error);
+  canvas_->clearSelection();
+  document_->reset(content.fsm, content.positions);
+  setCurrentFile(path);
+  return true;
+}
+
+bool FsmEditor::saveFile(const QString& path, QString* error) {
+  QString message;
+  if (!save_fsm_file(path, document_->fsm(), document_->positions(), &message)) return fail(message, error);
+  setCurrentFile(path);
+  return true;
+}
+
+bool FsmEditor::importString(const QString& text, QString* error) {
+  auto read = read_fsm(text.toStdString());
+  if (!read) return fail(tr("Import: %1").arg(QString::fromStdString(read.error().message)), error);
+  QString refusal;
+  const auto catch_refusal =
+      connect(document_, &FsmDocument::refused, this, [&refusal](const QString& m) { refusal = m; });
+  const bool ok = document_->replaceFsm(read->fsm, layout_or_row(read->fsm));
+  disconnect(catch_refusal);
+  if (!ok) return fail(refusal, error);
+  return true;
+}
+
+bool FsmEditor::exportSvg(const QString& path, QString* error) {
+  if (document_->stateCount() == 0) return fail(tr("%1: nothing to export, the FSM has no state").arg(path), error);
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return fail(tr("%1: cannot write (%2)").arg(path, file.errorString()), error);
+  const QRectF source = canvas_->graphRect();
+  QSvgGenerator svg;
+  svg.setOutputDevice(&file);
+  svg.setSize(source.size().toSize());
+  svg.setViewBox(QRectF(QPointF(0, 0), source.size()));
+  svg.setTitle(tr("AutoMoDe PFSM"));
+  svg.setDescription(canonical());
+  QPainter painter;
+  if (!painter.begin(&svg)) return fail(tr("%1: cannot paint the SVG").arg(path), error);
+  canvas_->paintGraph(&painter, QRectF(QPointF(0, 0), source.size()));
+  painter.end();
+  if (!file.commit()) return fail(tr("%1: cannot write (%2)").arg(path, file.errorString()), error);
+  return true;
+}
+
+bool FsmEditor::exportPng(const QString& path, QString* error) {
+  if (document_->stateCount() == 0) return fail(tr("%1: nothing to export, the FSM has no state").arg(path), error);
+  const QRectF source = canvas_->graphRect();
+  QImage image(QSize(static_cast<int>(std::ceil(source.width() * kPngScale)),
+                     static_cast<int>(std::ceil(source.height() * kPngScale))),
+               QImage::Format_ARGB32_Premultiplied);
+  image.fill(Qt::white);
+  {
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    canvas_->paintGraph(&painter, QRectF(QPointF(0, 0), QSizeF(image.size())));
+  }
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return fail(tr("%1: cannot write (%2)").arg(path, file.errorString()), error);
+  if (!image.save(&file, "PNG") || !file.commit())
+    return fail(tr("%1: cannot write the PNG (%2)").arg(path, file.errorString()), error);
+  return true;
+}
+
+QStringList FsmEditor::recentFiles() const { return studio_settings().value(kRecentKey).toStringList(); }
+
+void FsmEditor::addRecentFile(const QString& path) {
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  QSettings settings = studio_settings();
+  QStringList files = settings.value(kRecentKey).toStringList();
+  files.removeAll(absolute);
+  files.prepend(absolute);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  settings.setValue(kRecentKey, files);
+  emit recentFilesChanged(files);
+}
+
+}  // namespace automode::views
