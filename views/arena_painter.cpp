@@ -35,7 +35,7 @@ QPen cosmetic(QColor colour, double width, Qt::PenStyle style = Qt::SolidLine) {
   return pen;
 }
 
-QPainterPath box_path(const OrientedBox& box) { return region_path(box, QPainterPath()); }
+QPainterPath box_path(const OrientedBox& box) { return region_path(box); }
 
 QColor role_colour(RegionRole role) {
   switch (role) {
@@ -49,19 +49,20 @@ QColor role_colour(RegionRole role) {
   return Qt::magenta;
 }
 
-void paint_regions(QPainter& p, const World& world, const QPainterPath& arena) {
+// with the arena as the painter's clip path
+void paint_regions(QPainter& p, const World& world, const QRectF& bounds) {
   for (const ObjectiveRegion& r : objective_regions(world.task.objective.definition.get())) {
     const QColor c = role_colour(r.role);
     if (r.role == RegionRole::Perimeter) {
       // the band |r_i − r| ≤ tolerance as a wide translucent stroke, its centre line dashed
-      const QPainterPath circle = region_path(r.shape, QPainterPath());
+      const QPainterPath circle = region_path(r.shape);
       QColor band = c;
       band.setAlpha(70);
       p.strokePath(circle, QPen(band, std::max(2 * r.band, 1e-4)));
       p.strokePath(circle, cosmetic(c, 1.5, Qt::DashLine));
       continue;
     }
-    const QPainterPath path = region_path(r.shape, arena);
+    const QPainterPath path = region_path(r.shape, bounds);
     QColor fill = c;
     fill.setAlpha(r.role == RegionRole::Domain ? 0 : 45);
     p.fillPath(path, fill);
@@ -98,10 +99,15 @@ void paint_world(QPainter& p, const ArenaTransform& t, const World& world, bool 
   p.setRenderHint(QPainter::Antialiasing, true);
   p.setTransform(t.toQTransform(), true);
   const QPainterPath arena = arena_path(world.geometry.arena());
+  const QRectF bounds = arena.boundingRect().adjusted(-0.1, -0.1, 0.1, 0.1);
   p.fillPath(arena, grey(world.task.floor_base));
+  // patches and regions are clipped to the arena; the walls then cover the clip's hard edge
+  p.save();
+  p.setClipPath(arena, Qt::IntersectClip);
   // later patches cover earlier ones
-  for (const FloorPatch& patch : world.task.patches) p.fillPath(region_path(patch.shape, arena), grey(patch.luminance()));
-  if (show_regions) paint_regions(p, world, arena);
+  for (const FloorPatch& patch : world.task.patches) p.fillPath(region_path(patch.shape, bounds), grey(patch.luminance()));
+  if (show_regions) paint_regions(p, world, bounds);
+  p.restore();
   for (const StaticBox& b : world.geometry.boxes()) {
     const QPainterPath path = box_path(b.box);
     p.fillPath(path, b.is_wall ? kWall : kObstacle);

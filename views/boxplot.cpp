@@ -58,7 +58,7 @@ void paint_box(QPainter& p, const PlotFrame& f, const BoxSeries& s, double centr
 void paint_failures(QPainter& p, const PlotFrame& f, const BoxSeries& s, double centre, double half_w) {
   if (s.failures <= 0) return;
   p.setPen(QPen(QColor(200, 20, 20), 1.5));
-  const double top = f.plot().top() + 6, arm = 3.5;
+  const double top = f.plot().top() + 8, arm = 3.5;
   const int k = s.failures;
   for (int i = 0; i < k; ++i) {
     const double x = k == 1 ? centre : centre - half_w + 2 * half_w * i / (k - 1);
@@ -89,12 +89,14 @@ void paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
   if (!(lo <= hi)) lo = 0, hi = 1;
+  bool failures = false;
+  for (const BoxSeries& s : series) failures = failures || s.failures > 0;
   if (o.y_min) lo = *o.y_min;
   if (o.y_max) hi = *o.y_max;
   AxisTicks ticks = nice_ticks(lo, hi, 5);
   p.save();
   p.setRenderHint(QPainter::Antialiasing, true);
-  const PlotFrame frame(p, area, ticks, o.title, o.y_label, 1);
+  const PlotFrame frame(p, area, ticks, o.title, o.y_label, 1, failures ? 16 : 0);  // a strip for the X marks
   frame.paint(p);
   const QRectF plot = frame.plot();
 
@@ -136,7 +138,7 @@ void paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries
     int count = 0;
     for (const BoxSeries& s : series) count += std::max(s.failures, 0);
     p.setPen(QColor(200, 20, 20));
-    p.drawText(plot.adjusted(4, 14, -4, 0), Qt::AlignRight | Qt::AlignTop,
+    p.drawText(plot.adjusted(4, 17, -4, 0), Qt::AlignRight | Qt::AlignTop,
                QStringLiteral("X major failure (%1)").arg(count));
   }
   p.restore();

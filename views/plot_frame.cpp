@@ -6,8 +6,8 @@
 namespace automode::views {
 
 PlotFrame::PlotFrame(const QPainter& painter, const QRectF& area, AxisTicks y, QString title, QString y_label,
-                     int bottom_rows)
-    : area_(area), y_(std::move(y)), title_(std::move(title)), y_label_(std::move(y_label)) {
+                     int bottom_rows, double top_reserve_px)
+    : area_(area), y_(std::move(y)), title_(std::move(title)), y_label_(std::move(y_label)), top_reserve_(top_reserve_px) {
   const QFontMetricsF fm(painter.font());
   text_h_ = fm.height();
   double label_w = 0;
@@ -22,7 +22,9 @@ PlotFrame::PlotFrame(const QPainter& painter, const QRectF& area, AxisTicks y, Q
 
 double PlotFrame::yToPixel(double v) const {
   const double span = y_.hi - y_.lo;
-  return plot_.bottom() - (span > 0 ? (v - y_.lo) / span : 0.5) * plot_.height();
+  const double pad = 0.04 * plot_.height();
+  const double h = std::max(plot_.height() - 2 * pad - top_reserve_, 1.0);
+  return plot_.bottom() - pad - (span > 0 ? (v - y_.lo) / span : 0.5) * h;
 }
 
 void PlotFrame::paint(QPainter& p) const {

@@ -15,7 +15,7 @@ QPainterPath arena_path(const Dodecagon& arena) {
   return path;
 }
 
-QPainterPath region_path(const Region& region, const QPainterPath& clip) {
+QPainterPath region_path(const Region& region, const QRectF& bounds_in) {
   QPainterPath path;
   if (const auto* c = std::get_if<Circle>(&region)) {
     path.addEllipse(QPointF(c->center.x, c->center.y), c->radius, c->radius);
@@ -30,7 +30,7 @@ QPainterPath region_path(const Region& region, const QPainterPath& clip) {
     path.closeSubpath();
   } else if (const auto* h = std::get_if<HalfPlane>(&region)) {
     // world y grows with QRectF's top → bottom here: top() is the smallest y
-    const QRectF bounds = clip.isEmpty() ? QRectF(-100, -100, 200, 200) : clip.boundingRect().adjusted(-1, -1, 1, 1);
+    const QRectF bounds = bounds_in.normalized();
     const double y = std::clamp(h->y, bounds.top(), bounds.bottom());
     if (h->below) path.addRect(QRectF(QPointF(bounds.left(), bounds.top()), QPointF(bounds.right(), y)));
     else path.addRect(QRectF(QPointF(bounds.left(), y), QPointF(bounds.right(), bounds.bottom())));
@@ -41,7 +41,7 @@ QPainterPath region_path(const Region& region, const QPainterPath& clip) {
     path.closeSubpath();
     path.setFillRule(Qt::OddEvenFill);  // the even-odd rule of Polygon::contains
   }
-  return clip.isEmpty() ? path : path.intersected(clip);
+  return path;
 }
 
 }  // namespace automode::views

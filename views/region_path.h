@@ -10,7 +10,9 @@ namespace automode::views {
 
 /// the arena's free interior (a closed dodecagon)
 QPainterPath arena_path(const Dodecagon& arena);
-/// a region clipped to `clip` (half-planes are unbounded, so they need the arena to be drawn)
-QPainterPath region_path(const Region& region, const QPainterPath& clip);
+/// a region's outline; a half-plane (unbounded) is cut to `bounds`. Curves stay curves: paint
+/// with the arena as the painter's clip path rather than intersecting paths, which flattens
+/// metre-sized circles into octagons.
+QPainterPath region_path(const Region& region, const QRectF& bounds = QRectF(-100, -100, 200, 200));
 
 }  // namespace automode::views
