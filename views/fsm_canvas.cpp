@@ -187,8 +187,13 @@ void FsmCanvas::addEdge(int state, int edge, const QPointF& from, const QPointF&
   const Pfsm& fsm = document_->fsm();
   const PfsmEdge& e = fsm.states[state].edges[edge];
   auto ring = [](int i, QSizeF s) { return i == 0 ? s + QSizeF(2 * kInitialRing, 2 * kInitialRing) : s; };
+  // the curve goes round the nodes it does not join
+  std::vector<NodeEllipse> others;
+  for (int k = 0; k < static_cast<int>(fsm.states.size()); ++k)
+    if (k != state && k != e.target) others.push_back({nodeCentre(k), ring(k, node_sizes_[k])});
+  const double routed = clear_bend(from, to, bend, others);
   const EdgeShape shape =
-      edge_shape(from, ring(state, node_sizes_[state]), to, ring(e.target, node_sizes_[e.target]), bend);
+      edge_shape(from, ring(state, node_sizes_[state]), to, ring(e.target, node_sizes_[e.target]), routed);
   edge_points_[state][edge] = shape.label;
   const bool selected = !exporting_ && state == selected_state_ && edge == selected_edge_;
   const QColor colour = selected ? kSelectionColour : kEdgeColour;

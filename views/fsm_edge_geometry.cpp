@@ -27,7 +27,42 @@ QPointF unit(QPointF v, QPointF fallback) {
   return n < 1e-9 ? fallback : v / n;
 }
 
+// a quadratic's apex lies halfway to its control point
+QPointF control_point(QPointF from, QPointF to, double bend) {
+  const QPointF dir = unit(to - from, QPointF(1, 0));
+  const QPointF left(dir.y(), -dir.x());  // y down: the left of the direction of travel
+  return (from + to) / 2 + left * (2 * bend);
+}
+
+constexpr double kClearance = 8;  // distance kept from other nodes
+constexpr int kClearSteps = 8;    // bends tried on each side
+
+bool hits(QPointF from, QPointF to, double bend, const std::vector<NodeEllipse>& obstacles) {
+  const QPointF c = control_point(from, to, bend);
+  for (int k = 1; k < 32; ++k) {
+    const double t = k / 32.0;
+    const QPointF p = (1 - t) * (1 - t) * from + 2 * t * (1 - t) * c + t * t * to;
+    for (const NodeEllipse& o : obstacles) {
+      const double a = o.size.width() / 2 + kClearance, b = o.size.height() / 2 + kClearance;
+      const QPointF d = p - o.centre;
+      if ((d.x() / a) * (d.x() / a) + (d.y() / b) * (d.y() / b) < 1) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+double clear_bend(QPointF from, QPointF to, double bend, const std::vector<NodeEllipse>& obstacles) {
+  if (obstacles.empty() || !hits(from, to, bend, obstacles)) return bend;
+  const double side = bend < 0 ? -1 : 1;
+  for (int k = 1; k <= kClearSteps; ++k)
+    for (double s : {side, -side}) {
+      const double candidate = bend + s * k * kEdgeBendStep;
+      if (!hits(from, to, candidate, obstacles)) return candidate;
+    }
+  return bend;
+}
 
 std::vector<std::vector<double>> edge_bends(const Pfsm& fsm) {
   std::vector<std::vector<double>> bends(fsm.states.size());
@@ -52,9 +87,7 @@ std::vector<std::vector<double>> edge_bends(const Pfsm& fsm) {
 
 EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size, double bend) {
   const QPointF dir = unit(to - from, QPointF(1, 0));
-  const QPointF left(dir.y(), -dir.x());  // y down: the left of the direction of travel
-  // a quadratic's apex lies halfway to its control point
-  const QPointF control = (from + to) / 2 + left * (2 * bend);
+  const QPointF control = control_point(from, to, bend);
   const QPointF start = ellipse_border(from, from_size, control);
   const QPointF tip = ellipse_border(to, to_size, control);
   EdgeShape shape;

@@ -25,6 +25,16 @@ struct EdgeShape {
   QPointF label;        ///< the middle of the curve
 };
 
+/// A node's ellipse, as an obstacle for the transitions that do not join it.
+struct NodeEllipse {
+  QPointF centre;
+  QSizeF size;
+};
+
+/// `bend`, or the nearest bend (in kEdgeBendStep steps, its own side first) whose curve from
+/// `from` to `to` keeps clear of every obstacle; `bend` itself when none within reach is clear.
+double clear_bend(QPointF from, QPointF to, double bend, const std::vector<NodeEllipse>& obstacles);
+
 /// The curve from the node at `from` (ellipse of size from_size) to the node at `to`, bent by
 /// `bend` to the left of the direction of travel (y down).
 EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size, double bend);

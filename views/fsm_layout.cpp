@@ -6,8 +6,8 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "core/fsm/fsm_dot.h"
 
 namespace automode::views {
 
@@ -16,12 +16,47 @@ namespace {
 // horizontal distance of row_layout, about what dot leaves between two states and a diamond
 constexpr double kRowSpacing = 220;
 
+// marks the edges that close a cycle in a depth-first walk from S0 (then from unreached states)
+void mark_back_edges(const Pfsm& fsm, int state, std::vector<int>& mark, std::vector<std::vector<bool>>& back) {
+  mark[state] = 1;  // on the stack
+  const auto& edges = fsm.states[state].edges;
+  for (size_t j = 0; j < edges.size(); ++j) {
+    const int t = edges[j].target;
+    if (t < 0 || t >= static_cast<int>(fsm.states.size())) continue;
+    if (mark[t] == 1) back[state][j] = true;
+    else if (mark[t] == 0) mark_back_edges(fsm, t, mark, back);
+  }
+  mark[state] = 2;  // done
+}
+
 }  // namespace
+
+std::string layout_dot(const Pfsm& fsm) {
+  // inches: about the canvas's node size; ranksep leaves a label's width between two ranks
+  std::string dot =
+      "digraph fsm_layout {rankdir=LR; nodesep=0.45; ranksep=1.5; "
+      "node [shape=ellipse, fixedsize=true, width=1.9, height=0.8];";
+  const int n = static_cast<int>(fsm.states.size());
+  std::vector<int> mark(n, 0);
+  std::vector<std::vector<bool>> back(n);
+  for (int i = 0; i < n; ++i) back[i].assign(fsm.states[i].edges.size(), false);
+  for (int i = 0; i < n; ++i)
+    if (mark[i] == 0) mark_back_edges(fsm, i, mark, back);
+  for (int i = 0; i < n; ++i) dot += " S" + std::to_string(i) + ";";
+  // edges closing a cycle do not set ranks, so a loop back to S0 does not stretch the graph into a line
+  for (int i = 0; i < n; ++i)
+    for (size_t j = 0; j < fsm.states[i].edges.size(); ++j) {
+      const int t = fsm.states[i].edges[j].target;
+      if (t < 0 || t >= n || t == i) continue;
+      dot += " S" + std::to_string(i) + " -> S" + std::to_string(t) + (back[i][j] ? " [constraint=false];" : ";");
+    }
+  return dot + "}";
+}
 
 FsmLayout layout_fsm(const Pfsm& fsm) {
   FsmLayout result;
   if (fsm.states.empty()) return result;
-  const std::string dot = fsm_to_dot(fsm);
+  const std::string dot = layout_dot(fsm);
   std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), gvFreeContext);
   if (!gvc) return {{}, "Graphviz: could not create a context"};
   Agraph_t* graph = agmemread(dot.c_str());

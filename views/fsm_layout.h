@@ -4,6 +4,8 @@
 #include <QString>
 #include <QVector>
 
+#include <string>
+
 #include "core/fsm/pfsm.h"
 
 namespace automode::views {
@@ -15,9 +17,15 @@ struct FsmLayout {
   bool ok() const { return error.isEmpty(); }
 };
 
-/// Lays out fsm_to_dot(fsm) with dot (condition diamonds included, so labels get room) and maps
-/// node S<i> to state i; Graphviz's points with y up become canvas units with y down, the
-/// states' bounding box starting at (0, 0). An empty FSM gives no positions.
+/// The graph dot lays out: node S<i> per state, sized like the canvas's nodes, one edge per
+/// transition, rankdir=LR as AutoMoDe draws it. Condition diamonds (fsm_to_dot) are left out
+/// because the canvas draws transitions as direct arrows; the rank separation leaves room for
+/// their labels instead.
+std::string layout_dot(const Pfsm& fsm);
+
+/// Lays out layout_dot(fsm) with dot and maps node S<i> to state i; Graphviz's points with y up
+/// become canvas units (1 pt = 1 unit) with y down, the states' centres' bounding box starting
+/// at (0, 0). An empty FSM gives no positions.
 FsmLayout layout_fsm(const Pfsm& fsm);
 
 /// A plain row of count positions, for when Graphviz is unavailable.

@@ -168,6 +168,18 @@ class FsmCanvasTest : public QObject {
     QVERIFY(std::abs(view.edgePoint(0, 0).y()) < 1e-6);
   }
 
+  void anEdgeGoesRoundANodeBetweenItsEnds() {
+    FsmDocument row;
+    row.reset(Pfsm{{PfsmState{1, {}, {PfsmEdge{2, 5, ModuleParams{{{"p", 0.5}}}}}}, PfsmState{1, {}, {}},
+                    PfsmState{1, {}, {}}}},
+              {QPointF(0, 0), QPointF(250, 0), QPointF(500, 0)});
+    FsmCanvas view(&row);
+    const QPointF middle = view.edgePoint(0, 0);
+    const QSizeF s1 = view.nodeSize(1);
+    QVERIFY2(std::abs(middle.y()) > s1.height() / 2,
+             qPrintable(QString("the curve's middle (%1, %2) lies in S1").arg(middle.x()).arg(middle.y())));
+  }
+
   void theCanvasFollowsUndo() {
     drag(node(0), node(1), Qt::LeftButton, Qt::ShiftModifier);
     QCOMPARE(canvas_->selectedEdgeIndex(), 1);

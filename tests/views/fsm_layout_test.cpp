@@ -41,6 +41,14 @@ class FsmLayoutTest : public QObject {
     for (const QPointF& p : layout.positions) QVERIFY(p.x() >= 0 && p.y() >= 0);
   }
 
+  void cyclesDoNotSetRanks() {
+    // Fig. 2's edges back to S0 close the cycle S0 → S1 → S0: they leave S1's rank alone
+    const std::string dot = layout_dot(test::fig2());
+    QVERIFY(dot.find("rankdir=LR") != std::string::npos);
+    QVERIFY(dot.find("S0 -> S1;") != std::string::npos);
+    QVERIFY(dot.find("S1 -> S0 [constraint=false];") != std::string::npos);
+  }
+
   void oneStateAndNoState() {
     FsmLayout one = layout_fsm(Pfsm{{PfsmState{0, ModuleParams{{{"rwm", 20}}}, {}}}});
     QVERIFY(one.ok());
