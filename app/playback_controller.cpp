@@ -78,6 +78,7 @@ void PlaybackController::play() {
 
 void PlaybackController::pause() {
   if (!playing_.exchange(false)) return;
+  { std::lock_guard wait_for_tick(step_mutex_); }  // no tick is in progress when pause() returns
   wake_.notify_all();
   emit playingChanged(false);
 }
@@ -106,7 +107,9 @@ void PlaybackController::recordFrame() {
   history_.objective.push_back(sim_->objective_now().value);
 }
 
-void PlaybackController::advance() {
+void PlaybackController::advance(bool single) {
+  std::lock_guard step(step_mutex_);
+  if (!single && !playing_.load()) return;  // paused between the loop's check and this tick
   sim_->step();  // only the run thread touches the live run while the thread exists
   std::lock_guard lock(mutex_);
   recordFrame();
@@ -147,7 +150,7 @@ void PlaybackController::runLoop() {
       }
     }
     if (single) {
-      if (!finished_) advance();
+      if (!finished_) advance(true);
       epoch = -1;
       continue;
     }
@@ -166,7 +169,7 @@ void PlaybackController::runLoop() {
         continue;
       }
     }
-    advance();
+    advance(false);
     const double window = seconds_since(window_time);
     if (window >= 0.5) {
       rtf_ = (tick_.load() - window_tick) * tick_s_ / window;

@@ -78,7 +78,8 @@ class PlaybackController : public QObject {
   void stopThread();
   void startThread();
   void runLoop();
-  void advance();  ///< one tick, with history and snapshot; run thread only (or GUI while the thread waits)
+  /// one tick with history and snapshot (run thread); while playing, not once pause() has begun
+  void advance(bool single);
   void recordFrame();
 
   std::shared_ptr<const World> world_;
@@ -89,7 +90,8 @@ class PlaybackController : public QObject {
   double tick_s_ = 0.1;
 
   std::thread thread_;
-  mutable std::mutex mutex_;  ///< guards sim_ stepping, latest_, history_
+  mutable std::mutex mutex_;  ///< guards latest_, history_ and the wake-up flags
+  std::mutex step_mutex_;     ///< held for one tick, so pause() can wait for the tick in progress
   std::condition_variable wake_;
   bool quit_ = false;
   int pending_steps_ = 0;

@@ -209,7 +209,7 @@ void paint_snapshot_caption(QPainter& p, const QRectF& area, const ArenaSnapshot
   p.save();
   const QFontMetricsF fm(p.font());
   QRectF box(0, 0, fm.horizontalAdvance(text) + 2 * kLegendPad, fm.height() + kLegendPad);
-  box.moveTopRight(area.topRight() + QPointF(-kLegendPad, kLegendPad));
+  box.moveBottomRight(area.bottomRight() + QPointF(-kLegendPad, -kLegendPad));  // the legend holds the top left
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(255, 255, 255, 200));
   p.drawRoundedRect(box, 4, 4);

@@ -1,0 +1,51 @@
+// automode-studio: the Qt studio. With no arguments it opens AAC with the paper's Fig. 2 design,
+// ready to play (the main job on a machine with a display).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/main_window.h"
+#include "app/playback_benchmark.h"
+#include "app/screenshot_tour.h"
+#include "core/fsm/reference_fsms.h"
+#include "views/fsm_editor.h"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("AutoMoDe Studio");
+  QApplication::setOrganizationName("AutoMoDe");
+  QApplication::setApplicationVersion(AUTOMODE_VERSION);
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription("AutoMoDe Studio: design control software for robot swarms.");
+  cli.addHelpOption();
+  cli.addVersionOption();
+  QCommandLineOption task({"t", "task"}, "Task: a built-in id or a task file (default aac).", "task", "aac");
+  QCommandLineOption fsm("fsm", "FSM string to load (default: the paper's Fig. 2 design).", "string");
+  QCommandLineOption open("open", "An .fsm file to open.", "file");
+  QCommandLineOption shots("screenshots", "Save a screenshot of each main view into DIR, then quit.", "dir");
+  QCommandLineOption bench("bench-playback", "Measure playback at max speed against headless runs, then quit.");
+  cli.addOptions({task, fsm, open, shots, bench});
+  cli.process(app);
+
+  automode::studio::MainWindow window;
+  QString error;
+  if (!window.loadTask(cli.value(task), &error)) {
+    std::fprintf(stderr, "automode-studio: %s\n", qPrintable(error));
+    return 2;
+  }
+  if (cli.isSet(open)) {
+    if (!window.editor()->openFile(cli.value(open), &error)) {
+      std::fprintf(stderr, "automode-studio: %s\n", qPrintable(error));
+      return 2;
+    }
+  } else if (!window.loadDesign(cli.isSet(fsm) ? cli.value(fsm) : QString::fromStdString(automode::kFig2Fsm), &error)) {
+    std::fprintf(stderr, "automode-studio: --fsm: %s\n", qPrintable(error));
+    return 2;
+  }
+  if (cli.isSet(bench)) return automode::studio::run_playback_benchmark(window);
+  window.show();
+  if (cli.isSet(shots)) automode::studio::start_screenshot_tour(window, cli.value(shots));
+  return app.exec();
+}

@@ -1,0 +1,111 @@
+#include "app/playback_benchmark.h"
+
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QImage>
+#include <QPainter>
+#include <QTimer>
+#include <chrono>
+#include <cstdio>
+
+#include "app/arena_panel.h"
+#include "app/main_window.h"
+#include "app/task_panel.h"
+#include "simulation/evaluation.h"
+#include "views/arena_view.h"
+
+namespace automode::studio {
+
+namespace {
+
+/// Runs the event loop until `done` or `timeout_ms` of wall time (the benchmark, not a test).
+template <class Done>
+void spin_until(Done done, int timeout_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!done() && clock.elapsed() < timeout_ms) {
+    QEventLoop loop;
+    QTimer::singleShot(1, &loop, &QEventLoop::quit);
+    loop.exec();
+  }
+}
+
+}  // namespace
+
+int run_playback_benchmark(MainWindow& window, int runs) {
+  window.show();
+  auto world = window.tasks()->world();
+  auto parsed = parse_design(window.currentDesign().toStdString());
+  if (!world || !parsed) {
+    std::fprintf(stderr, "bench-playback: no task or design loaded\n");
+    return 2;
+  }
+  auto design = std::make_shared<const Design>(std::move(*parsed));
+  std::printf("task %s, %d robots, %.0f s per run, design %s\n", world->task.id.c_str(), world->task.robot_count,
+              world->task.duration_s, qPrintable(window.currentDesign().left(60)));
+
+  // headless: the same seeds on one thread
+  double headless_ms = 0;
+  std::vector<double> headless_scores;
+  for (int k = 1; k <= runs; ++k) {
+    auto r = evaluate_run(*world, *design, static_cast<uint64_t>(k));
+    if (!r) return 2;
+    headless_ms += r->cpu_ms;
+    headless_scores.push_back(r->score);
+  }
+
+  // studio: the arena panel's own controller, visualisation off, speed max, event loop running
+  ArenaPanel* arena = window.arena();
+  PlaybackController* playback = arena->playback();
+  arena->speedChoice()->setCurrentIndex(arena->speedChoice()->count() - 1);
+  playback->setVisualisation(false);
+  double gui_ms = 0;
+  int mismatches = 0;
+  for (int k = 1; k <= runs; ++k) {
+    if (!playback->load(world, design, static_cast<uint64_t>(k))) return 2;
+    const auto start = std::chrono::steady_clock::now();
+    playback->play();
+    spin_until([&] { return playback->finished(); }, 600'000);
+    gui_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (playback->finalScore() != headless_scores[k - 1]) ++mismatches;
+  }
+  const double headless_per = headless_ms / runs, gui_per = gui_ms / runs;
+  const double seconds = world->task.duration_s;
+  std::printf("headless:            %.2f ms per evaluation, real-time factor %.0f\n", headless_per,
+              seconds * 1000 / headless_per);
+  std::printf("studio, max, vis off: %.2f ms per evaluation, real-time factor %.0f (%.1f %% of headless)\n", gui_per,
+              seconds * 1000 / gui_per, 100 * headless_per / gui_per);
+  std::printf("scores equal to headless: %d of %d\n", runs - mismatches, runs);
+
+  // 1x with visualisation: snapshots shown per second of wall time
+  playback->setVisualisation(true);
+  arena->speedChoice()->setCurrentIndex(3);  // 1x
+  if (!playback->load(world, design, 1)) return 2;
+  auto* view = arena->view();
+  const long frames_before = arena->framesShown();
+  QElapsedTimer wall;
+  wall.start();
+  playback->play();
+  spin_until([] { return false; }, 5000);
+  const double fps = (arena->framesShown() - frames_before) * 1000.0 / wall.elapsed();
+  playback->pause();
+  std::printf("1x, visualisation on: %.1f frames shown per second, real-time factor %.2f\n", fps,
+              playback->measuredRealTimeFactor());
+
+  // one paint of the arena with 20 robots, trails and rays on, into an image of the view's size
+  view->setOverlays({true, true, true, true});
+  QImage image(view->size(), QImage::Format_ARGB32_Premultiplied);
+  const int paints = 200;
+  QElapsedTimer paint_clock;
+  paint_clock.start();
+  for (int i = 0; i < paints; ++i) {
+    QPainter p(&image);
+    view->render(&p);
+  }
+  std::printf("arena paint (%dx%d, all overlays): %.2f ms\n", view->width(), view->height(),
+              paint_clock.nsecsElapsed() / 1e6 / paints);
+  return mismatches == 0 ? 0 : 1;
+}
+
+}  // namespace automode::studio

@@ -1,0 +1,125 @@
+#include "app/screenshot_tour.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <cstdio>
+#include <functional>
+#include <memory>
+
+#include "app/arena_panel.h"
+#include "app/design_panel.h"
+#include "app/design_runner.h"
+#include "app/main_window.h"
+#include "app/session_panel.h"
+#include "app/task_panel.h"
+#include "app/test_panel.h"
+#include "views/arena_view.h"
+#include "views/fsm_editor.h"
+
+namespace automode::studio {
+
+namespace {
+
+/// The tour as a list of steps; each step returns true when it is done and the next may start.
+class Tour : public QObject {
+ public:
+  Tour(MainWindow& window, const QString& dir) : window_(window), dir_(dir) {
+    QDir().mkpath(dir_);
+    steps_ = {
+        [this] { return save(&window_, "studio.png"); },
+        [this] {
+          ArenaPanel* arena = window_.arena();
+          arena->view()->setOverlays({false, true, true, true});
+          arena->speedChoice()->setCurrentIndex(6);  // 10x
+          arena->playback()->play();
+          return true;
+        },
+        [this] { return window_.arena()->playback()->tick() >= 400; },
+        [this] {
+          window_.arena()->playback()->pause();
+          QApplication::processEvents();
+          return save(window_.arena(), "arena.png") && save(&window_, "studio-playing.png");
+        },
+        [this] { return save(window_.editor(), "editor.png"); },
+        [this] { return save(window_.tasks(), "task.png"); },
+        [this] {
+          raise("Test");
+          window_.tests()->setSeedCount(10);
+          return window_.tests()->run();
+        },
+        [this] { return !window_.tests()->running(); },
+        [this] { return save(&window_, "test.png"); },
+        [this] {
+          raise("Automatic design");
+          DesignPanel* d = window_.designs();
+          d->setMethod("chocolate");
+          d->setBudget(5000);
+          d->setOutputDirectory(scratch_.filePath("design"));
+          return d->start();
+        },
+        [this] { return window_.designs()->runner().running() && ++waited_ > 60; },  // ~6 s of progress
+        [this] {
+          bool ok = save(&window_, "design.png");
+          window_.designs()->cancel();
+          return ok;
+        },
+        [this] { return !window_.designs()->running(); },
+        [this] {
+          raise("C-Human session");
+          SessionPanel* s = window_.sessions();
+          s->setDesigner("tour");
+          s->setRecordPath(scratch_.filePath("session.jsonl"));
+          return s->startSession();
+        },
+        [this] { return save(&window_, "session.png"); },
+    };
+    connect(&timer_, &QTimer::timeout, this, &Tour::tick);
+    timer_.start(100);
+  }
+
+ private:
+  void tick() {
+    if (next_ >= steps_.size()) {
+      timer_.stop();
+      std::printf("screenshots: %d saved in %s\n", saved_, qPrintable(dir_));
+      QApplication::exit(failed_ ? 1 : 0);
+      return;
+    }
+    if (steps_[next_]()) ++next_;
+  }
+  bool save(QWidget* w, const QString& name) {
+    const QString path = QDir(dir_).filePath(name);
+    if (!w->grab().save(path)) {
+      std::fprintf(stderr, "screenshots: cannot write %s\n", qPrintable(path));
+      failed_ = true;
+    } else {
+      ++saved_;
+    }
+    return true;
+  }
+  void raise(const char* dock) {
+    if (auto* d = window_.findChild<QDockWidget*>(dock)) d->raise();
+    QApplication::processEvents();
+  }
+
+  MainWindow& window_;
+  QString dir_;
+  QTemporaryDir scratch_;
+  std::vector<std::function<bool()>> steps_;
+  size_t next_ = 0;
+  int waited_ = 0;
+  int saved_ = 0;
+  bool failed_ = false;
+  QTimer timer_;
+};
+
+}  // namespace
+
+void start_screenshot_tour(MainWindow& window, const QString& dir) { new Tour(window, dir); }
+
+}  // namespace automode::studio
