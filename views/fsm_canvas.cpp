@@ -12,8 +12,10 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainterPathStroker>
+#include <QWheelEvent>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/modules/module_registry.h"
 #include "views/fsm_defaults.h"
@@ -277,6 +279,22 @@ void FsmCanvas::documentChanged() {
   rebuild();
 }
 
+double FsmCanvas::zoom() const { return transform().m11(); }
+
+void FsmCanvas::setZoom(double zoom) {
+  zoom = std::clamp(zoom, 0.2, 3.0);
+  setTransform(QTransform::fromScale(zoom, zoom));
+}
+
+void FsmCanvas::fitGraph() {
+  if (document_->stateCount() == 0) return;
+  const QRectF graph = graphRect();
+  const QSizeF port = viewport()->size();
+  const double fit = std::min(port.width() / graph.width(), port.height() / graph.height());
+  setZoom(std::min(1.0, fit));
+  centerOn(graph.center());
+}
+
 void FsmCanvas::paintGraph(QPainter* painter, const QRectF& target) {
   exporting_ = true;
   rebuild();
@@ -378,6 +396,14 @@ void FsmCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
   cancelDrag();
   if (hitAt(event->pos()).state >= 0) return;
   if (document_->addState(current_behaviour_, mapToScene(event->pos()))) selectState(document_->stateCount() - 1);
+}
+
+void FsmCanvas::wheelEvent(QWheelEvent* event) {
+  if (!(event->modifiers() & Qt::ControlModifier)) return QGraphicsView::wheelEvent(event);
+  setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  setZoom(zoom() * std::pow(1.0015, event->angleDelta().y()));
+  setTransformationAnchor(QGraphicsView::AnchorViewCenter);
+  event->accept();
 }
 
 void FsmCanvas::keyPressEvent(QKeyEvent* event) {

@@ -50,6 +50,12 @@ class FsmCanvas : public QGraphicsView {
   QSizeF nodeSize(int state) const;
   /// the drawing's bounding rectangle with a margin, in scene coordinates
   QRectF graphRect() const;
+  /// zooms out just enough for the whole graph to be visible (never beyond 1:1) and centres it
+  void fitGraph();
+  /// view scale (1 = one pixel per scene unit); Ctrl+wheel zooms
+  double zoom() const;
+  void setZoom(double zoom);
+
   /// paints the graph as drawn, without the selection highlight, into target (SVG/PNG export)
   void paintGraph(QPainter* painter, const QRectF& target);
 
@@ -64,6 +70,7 @@ class FsmCanvas : public QGraphicsView {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
 
  private:
   enum class Drag { None, Move, Connect };

@@ -202,11 +202,15 @@ bool FsmDocument::autoLayout(QString* error) {
   return true;
 }
 
-void FsmDocument::reset(const Pfsm& fsm, const QVector<QPointF>& positions) {
+bool FsmDocument::reset(const Pfsm& fsm, const QVector<QPointF>& positions) {
+  if (!fsm.states.empty())
+    for (const FsmIssue& issue : validate_fsm(fsm))
+      if (issue.error) return refuse(tr("Load FSM: %1").arg(QString::fromStdString(issue.message)));
   undo_->clear();
   data_.fsm = fsm;
   data_.positions = positions.size() == static_cast<int>(fsm.states.size()) ? positions : layout_or_row(fsm);
   emit changed();
+  return true;
 }
 
 }  // namespace automode::views

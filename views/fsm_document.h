@@ -73,8 +73,10 @@ class FsmDocument : public QObject {
   bool replaceFromString(const QString& text, QString* error = nullptr);
   /// Graphviz layout of the states (views/fsm_layout.h), one step; false with *error if it fails
   bool autoLayout(QString* error = nullptr);
-  /// replaces everything without an undo step and clears the stack (a file just opened)
-  void reset(const Pfsm& fsm, const QVector<QPointF>& positions = {});
+  /// replaces everything without an undo step and clears the stack (a file just opened);
+  /// positions of the wrong length are laid out. An FSM validate_fsm finds errors in is refused
+  /// (false, refused(), nothing changed); the empty FSM is accepted (a new design).
+  bool reset(const Pfsm& fsm, const QVector<QPointF>& positions = {});
   /// the next parameter change starts a new undo step (end of a slider drag)
   void endParameterMerge() { ++merge_serial_; }
   int mergeSerial() const { return merge_serial_; }

@@ -80,7 +80,7 @@ FsmEditor::FsmEditor(QWidget* parent) : QWidget(parent), document_(new FsmDocume
   connect(delete_, &QAction::triggered, canvas_, &FsmCanvas::deleteSelection);
   connect(layout_, &QAction::triggered, this, [this] {
     QString error;
-    document_->autoLayout(&error);
+    if (document_->autoLayout(&error)) canvas_->fitGraph();
   });
 
   // selection: canvas → inspector, and back when the inspector moves the shown state
@@ -138,9 +138,15 @@ bool FsmEditor::openFile(const QString& path, QString* error) {
   FsmFileContent content;
   QString message;
   if (!load_fsm_file(path, &content, &message)) return fail(message, error);
+  QString refusal;
+  const auto catch_refusal =
+      connect(document_, &FsmDocument::refused, this, [&refusal](const QString& m) { refusal = m; });
   canvas_->clearSelection();
-  document_->reset(content.fsm, content.positions);
+  const bool ok = document_->reset(content.fsm, content.positions);
+  disconnect(catch_refusal);
+  if (!ok) return fail(path + ": " + refusal, error);
   setCurrentFile(path);
+  canvas_->fitGraph();
   return true;
 }
 
@@ -160,6 +166,7 @@ bool FsmEditor::importString(const QString& text, QString* error) {
   const bool ok = document_->replaceFsm(read->fsm, layout_or_row(read->fsm));
   disconnect(catch_refusal);
   if (!ok) return fail(refusal, error);
+  canvas_->fitGraph();
   return true;
 }
 

@@ -180,6 +180,20 @@ class FsmCanvasTest : public QObject {
              qPrintable(QString("the curve's middle (%1, %2) lies in S1").arg(middle.x()).arg(middle.y())));
   }
 
+  void fitGraphShowsEveryNode() {
+    doc_->reset(test::fig2(), {QPointF(0, 0), QPointF(3000, 1200)});
+    canvas_->fitGraph();
+    QVERIFY(canvas_->zoom() < 1);
+    for (int i = 0; i < 2; ++i) QVERIFY(port()->rect().contains(node(i)));
+    // the mouse still hits nodes at any zoom
+    QTest::mouseClick(port(), Qt::LeftButton, {}, node(1));
+    QCOMPARE(canvas_->selectedState(), 1);
+    // a small graph is never enlarged
+    doc_->reset(test::fig2(), {QPointF(0, 0), QPointF(300, 0)});
+    canvas_->fitGraph();
+    QCOMPARE(canvas_->zoom(), 1.0);
+  }
+
   void theCanvasFollowsUndo() {
     drag(node(0), node(1), Qt::LeftButton, Qt::ShiftModifier);
     QCOMPARE(canvas_->selectedEdgeIndex(), 1);

@@ -331,6 +331,18 @@ class FsmDocumentTest : public QObject {
     QCOMPARE(doc.positions(), QVector<QPointF>(4, QPointF(0, 0)));
   }
 
+  void resetRefusesAnInvalidMachine() {
+    FsmDocument doc;
+    doc.reset(test::fig2());
+    QSignalSpy refused(&doc, &FsmDocument::refused);
+    Pfsm dangling{{PfsmState{1, {}, {PfsmEdge{3, 5, ModuleParams{{{"p", 0.5}}}}}}, PfsmState{1, {}, {}}}};
+    QVERIFY(!doc.reset(dangling));
+    QCOMPARE(refused.count(), 1);
+    QCOMPARE(doc.fsm(), test::fig2());
+    QVERIFY(doc.reset(Pfsm{}));  // a new, empty design
+    QCOMPARE(doc.stateCount(), 0);
+  }
+
   void resetClearsTheUndoStack() {
     FsmDocument doc;
     QVERIFY(doc.addState(0, QPointF()));
