@@ -288,6 +288,9 @@ void FsmCanvas::setZoom(double zoom) {
 
 void FsmCanvas::fitGraph() {
   if (document_->stateCount() == 0) return;
+  // a hidden canvas has no size yet: fit when it is shown and laid out
+  fit_pending_ = !isVisible() || viewport()->width() < 50 || viewport()->height() < 50;
+  if (fit_pending_) return;
   const QRectF graph = graphRect();
   const QSizeF port = viewport()->size();
   const double fit = std::min(port.width() / graph.width(), port.height() / graph.height());
@@ -396,6 +399,16 @@ void FsmCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
   cancelDrag();
   if (hitAt(event->pos()).state >= 0) return;
   if (document_->addState(current_behaviour_, mapToScene(event->pos()))) selectState(document_->stateCount() - 1);
+}
+
+void FsmCanvas::resizeEvent(QResizeEvent* event) {
+  QGraphicsView::resizeEvent(event);
+  if (fit_pending_) fitGraph();
+}
+
+void FsmCanvas::showEvent(QShowEvent* event) {
+  QGraphicsView::showEvent(event);
+  if (fit_pending_) fitGraph();
 }
 
 void FsmCanvas::wheelEvent(QWheelEvent* event) {

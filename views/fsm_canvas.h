@@ -50,7 +50,8 @@ class FsmCanvas : public QGraphicsView {
   QSizeF nodeSize(int state) const;
   /// the drawing's bounding rectangle with a margin, in scene coordinates
   QRectF graphRect() const;
-  /// zooms out just enough for the whole graph to be visible (never beyond 1:1) and centres it
+  /// zooms out just enough for the whole graph to be visible (never beyond 1:1) and centres it;
+  /// before the canvas is shown, it happens when it is
   void fitGraph();
   /// view scale (1 = one pixel per scene unit); Ctrl+wheel zooms
   double zoom() const;
@@ -71,6 +72,8 @@ class FsmCanvas : public QGraphicsView {
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   enum class Drag { None, Move, Connect };
@@ -93,6 +96,7 @@ class FsmCanvas : public QGraphicsView {
   int selected_state_ = -1;
   int selected_edge_ = -1;
   bool exporting_ = false;
+  bool fit_pending_ = false;
 
   // what the last rebuild drew, to notice structural changes that invalidate the selection
   int drawn_states_ = 0;

@@ -55,6 +55,7 @@ FsmEditor::FsmEditor(QWidget* parent) : QWidget(parent), document_(new FsmDocume
   column->addWidget(text_);
   column->setStretchFactor(0, 1);
   column->setStretchFactor(1, 0);
+  column->setSizes({1000, 150});
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(column, 1);
