@@ -60,9 +60,12 @@ class Tour : public QObject {
           d->setMethod("chocolate");
           d->setBudget(5000);
           d->setOutputDirectory(scratch_.filePath("design"));
+          connect(&d->runner(), &DesignRunner::progress, this, [this](const DesignProgress& p) {
+            has_best_ = has_best_ || (p.has_best && p.iteration >= 2);
+          });
           return d->start();
         },
-        [this] { return window_.designs()->runner().running() && ++waited_ > 60; },  // ~6 s of progress
+        [this] { return has_best_; },  // the first race is over: a best so far to show
         [this] {
           bool ok = save(&window_, "design.png");
           window_.designs()->cancel();
@@ -112,7 +115,7 @@ class Tour : public QObject {
   QTemporaryDir scratch_;
   std::vector<std::function<bool()>> steps_;
   size_t next_ = 0;
-  int waited_ = 0;
+  bool has_best_ = false;
   int saved_ = 0;
   bool failed_ = false;
   QTimer timer_;

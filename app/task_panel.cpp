@@ -58,8 +58,8 @@ bool TaskPanel::selectTask(const QString& name_or_file, QString* error) {
   error_->hide();
   world_ = std::make_shared<const World>(*task);
   task_text_ = QString::fromStdString(*text);
-  const int index = choice_->findText(QString::fromStdString(world_->task.id));
-  if (index >= 0 && choice_->findText(name_or_file) >= 0) {
+  const int index = choice_->findText(name_or_file, Qt::MatchFixedString);  // ids are case-insensitive
+  if (index >= 0) {
     choice_->setCurrentIndex(index);
   } else {  // a file: list it so the combo shows what is loaded
     choice_->addItem(name_or_file);
