@@ -112,12 +112,19 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignR
   figures->addRow(tr("Alive"), alive_);
   figures->addRow(tr("Best so far"), best_);
 
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(form);
-  layout->addLayout(buttons);
-  layout->addWidget(progress_);
-  layout->addLayout(figures);
-  layout->addWidget(status_);
+  // settings on the left, live figures on the right: the panel fits a short dock
+  auto* settings = new QVBoxLayout;
+  settings->addLayout(form);
+  settings->addLayout(buttons);
+  settings->addStretch(1);
+  auto* live = new QVBoxLayout;
+  live->addWidget(progress_);
+  live->addLayout(figures);
+  live->addWidget(status_);
+  live->addStretch(1);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(settings, 1);
+  layout->addLayout(live, 1);
   layout->addStretch(1);
 
   connect(start_, &QPushButton::clicked, this, [this] { start(); });

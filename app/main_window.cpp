@@ -8,6 +8,7 @@
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "app/arena_panel.h"
 #include "app/design_panel.h"
@@ -60,9 +61,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabifyDockWidget(test_dock, design_dock);
   tabifyDockWidget(design_dock, session_dock);
   test_dock->raise();
-  // the editor and the arena get the room; the docks a strip each
-  resizeDocks({findChild<QDockWidget*>(tr("Task"))}, {300}, Qt::Horizontal);
-  resizeDocks({test_dock}, {260}, Qt::Vertical);
+  // the editor and the arena get the room, the docks a strip each (once the window has its size)
+  QTimer::singleShot(0, this, [this, test_dock] {
+    resizeDocks({findChild<QDockWidget*>(tr("Task"))}, {280}, Qt::Horizontal);
+    resizeDocks({test_dock}, {230}, Qt::Vertical);
+  });
 
   connect(tasks_, &TaskPanel::taskChanged, this, [this](std::shared_ptr<const World> world) {
     arena_->setWorld(world);

@@ -77,14 +77,18 @@ TestPanel::TestPanel(QWidget* parent) : QWidget(parent), runner_(new SeedTestRun
   boxplot_->setObjectName("boxplot");
   boxplot_->setLabel(tr("F"));
 
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(form);
-  layout->addLayout(buttons);
-  layout->addWidget(progress_);
-  layout->addWidget(status_);
-  layout->addWidget(table_, 1);
-  layout->addLayout(stats);
-  layout->addWidget(boxplot_);
+  // three columns, so the panel fits a short dock under the editor and the arena
+  auto* controls = new QVBoxLayout;
+  controls->addLayout(form);
+  controls->addLayout(buttons);
+  controls->addWidget(progress_);
+  controls->addWidget(status_);
+  controls->addLayout(stats);
+  controls->addStretch(1);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(controls, 2);
+  layout->addWidget(table_, 2);
+  layout->addWidget(boxplot_, 3);
 
   connect(run_, &QPushButton::clicked, this, [this] { run(); });
   connect(cancel_, &QPushButton::clicked, this, &TestPanel::cancel);

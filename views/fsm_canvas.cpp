@@ -403,7 +403,7 @@ void FsmCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
 
 void FsmCanvas::resizeEvent(QResizeEvent* event) {
   QGraphicsView::resizeEvent(event);
-  if (fit_pending_) fitGraph();
+  if (fit_pending_ || !user_zoomed_) fitGraph();  // follow the window until the user zooms
 }
 
 void FsmCanvas::showEvent(QShowEvent* event) {
@@ -414,6 +414,7 @@ void FsmCanvas::showEvent(QShowEvent* event) {
 void FsmCanvas::wheelEvent(QWheelEvent* event) {
   if (!(event->modifiers() & Qt::ControlModifier)) return QGraphicsView::wheelEvent(event);
   setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+  user_zoomed_ = true;
   setZoom(zoom() * std::pow(1.0015, event->angleDelta().y()));
   setTransformationAnchor(QGraphicsView::AnchorViewCenter);
   event->accept();

@@ -97,6 +97,7 @@ class FsmCanvas : public QGraphicsView {
   int selected_edge_ = -1;
   bool exporting_ = false;
   bool fit_pending_ = false;
+  bool user_zoomed_ = false;  ///< Ctrl+wheel used: stop fitting the graph on resize
 
   // what the last rebuild drew, to notice structural changes that invalidate the selection
   int drawn_states_ = 0;

@@ -43,13 +43,17 @@ FsmEditor::FsmEditor(QWidget* parent) : QWidget(parent), document_(new FsmDocume
   message_->setWordWrap(true);
   message_->setStyleSheet("color: #b00020;");
 
+  // palette above the inspector in one narrow column, so the graph gets the width
+  auto* side = new QSplitter(Qt::Vertical, this);
+  side->addWidget(palette_);
+  side->addWidget(inspector_);
+  side->setSizes({220, 400});
   auto* row = new QSplitter(Qt::Horizontal, this);
-  row->addWidget(palette_);
+  row->addWidget(side);
   row->addWidget(canvas_);
-  row->addWidget(inspector_);
   row->setStretchFactor(0, 0);
   row->setStretchFactor(1, 1);
-  row->setStretchFactor(2, 0);
+  row->setSizes({190, 600});
   auto* column = new QSplitter(Qt::Vertical, this);
   column->addWidget(row);
   column->addWidget(text_);
