@@ -12,6 +12,7 @@
 
 #include "app/arena_panel.h"
 #include "app/design_panel.h"
+#include "app/seed_test_result.h"
 #include "app/session_panel.h"
 #include "app/task_panel.h"
 #include "app/test_panel.h"
@@ -82,6 +83,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(designs_, &DesignPanel::designLoaded, this, [this](const QString& text) { loadDesign(text); });
   connect(arena_, &ArenaPanel::runFinished, this, [this](quint64 seed, double score) {
     statusBar()->showMessage(tr("Run on seed %1 finished: F = %2").arg(seed).arg(score, 0, 'g', 6));
+    // a run watched to its end is a test of one seed for the session record
+    SeedTestResult played;
+    played.design = current_design_;
+    played.task_id = tasks_->taskId();
+    played.seeds = {seed};
+    played.scores = {score};
+    played.mean = played.median = score;
+    sessions_->recordTest(played);
   });
   connect(editor_, &views::FsmEditor::recentFilesChanged, this, &MainWindow::updateRecentMenu);
   buildMenus();

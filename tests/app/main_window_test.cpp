@@ -1,11 +1,14 @@
 // The main window's wiring: a task and a design reach the arena, the tests and the session; an
 // edit in the editor replaces the played design; a network goes to the arena, not the editor.
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
 #include "app/arena_panel.h"
 #include "app/main_window.h"
+#include "app/session_panel.h"
+#include "app/session_record.h"
 #include "app/task_panel.h"
 #include "app/test_panel.h"
 #include "core/fsm/fsm_reader.h"
@@ -71,6 +74,35 @@ class MainWindowTest : public QObject {
     QCOMPARE(w.currentDesign(), weights);
     QCOMPARE(w.editor()->canonical(), canonical(kFig2Fsm));  // the graph stays as it was
     QVERIFY(w.arena()->playback()->loaded());
+  }
+
+  void aSessionRecordsEditsTestsAndPlayedRuns() {
+    QTemporaryDir dir;
+    MainWindow w;
+    QVERIFY(w.loadTask("aac"));
+    QVERIFY(w.loadDesign(QString::fromStdString(kFig2Fsm)));
+    const QString path = dir.filePath("session.jsonl");
+    w.sessions()->setDesigner("tester");
+    w.sessions()->setRecordPath(path);
+    QVERIFY(w.sessions()->startSession());
+    QVERIFY(w.editor()->document()->setBehaviour(1, 0));  // an edit
+    QSignalSpy tested(w.tests(), &TestPanel::testFinished);
+    w.tests()->setSeedCount(3);
+    QVERIFY(w.tests()->run());
+    QVERIFY(tested.wait(60000));  // a test of 3 seeds
+    QSignalSpy played(w.arena(), &ArenaPanel::runFinished);
+    w.arena()->playback()->setSpeed(PlaybackController::kMaxSpeed);
+    w.arena()->playback()->play();
+    QVERIFY(played.wait(60000));  // a run watched to its end
+    auto summary = SessionRecord::read(path.toStdString());
+    QVERIFY2(summary.ok(), summary.ok() ? "" : summary.error().message.c_str());
+    QCOMPARE(summary->task_id, std::string("AAC"));
+    QCOMPARE(summary->last_fsm, w.currentDesign().toStdString());
+    QVERIFY(summary->edits >= 2);  // the design at the start, then the edit
+    QCOMPARE(summary->tests.size(), size_t{2});
+    QCOMPARE(summary->tests[0].seeds.size(), size_t{3});
+    QCOMPARE(summary->tests[1].seeds.size(), size_t{1});
+    QCOMPARE(summary->tests[1].scores[0], played.at(0).at(1).toDouble());
   }
 
   void badInputIsRefusedWithAMessage() {
