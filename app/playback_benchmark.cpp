@@ -45,30 +45,24 @@ int run_playback_benchmark(MainWindow& window, int runs) {
   std::printf("task %s, %d robots, %.0f s per run, design %s\n", world->task.id.c_str(), world->task.robot_count,
               world->task.duration_s, qPrintable(window.currentDesign().left(60)));
 
-  // headless: the same seeds on one thread
-  double headless_ms = 0;
-  std::vector<double> headless_scores;
+  // headless and studio runs alternate seed by seed, so a change in the machine's load hits both alike
+  ArenaPanel* arena = window.arena();
+  PlaybackController* playback = arena->playback();
+  arena->speedChoice()->setCurrentIndex(arena->speedChoice()->count() - 1);  // max
+  playback->setVisualisation(false);
+  double headless_ms = 0, gui_ms = 0;
+  int mismatches = 0;
   for (int k = 1; k <= runs; ++k) {
     auto r = evaluate_run(*world, *design, static_cast<uint64_t>(k));
     if (!r) return 2;
     headless_ms += r->cpu_ms;
-    headless_scores.push_back(r->score);
-  }
-
-  // studio: the arena panel's own controller, visualisation off, speed max, event loop running
-  ArenaPanel* arena = window.arena();
-  PlaybackController* playback = arena->playback();
-  arena->speedChoice()->setCurrentIndex(arena->speedChoice()->count() - 1);
-  playback->setVisualisation(false);
-  double gui_ms = 0;
-  int mismatches = 0;
-  for (int k = 1; k <= runs; ++k) {
+    // the studio: the arena panel's own controller, its frame timer and event loop running
     if (!playback->load(world, design, static_cast<uint64_t>(k))) return 2;
     const auto start = std::chrono::steady_clock::now();
     playback->play();
     spin_until([&] { return playback->finished(); }, 600'000);
     gui_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    if (playback->finalScore() != headless_scores[k - 1]) ++mismatches;
+    if (playback->finalScore() != r->score) ++mismatches;
   }
   const double headless_per = headless_ms / runs, gui_per = gui_ms / runs;
   const double seconds = world->task.duration_s;

@@ -7,6 +7,6 @@ namespace automode::studio {
 class MainWindow;
 
 /// Prints the figures on stdout; returns the process exit code (1 if a GUI score differs from headless).
-int run_playback_benchmark(MainWindow& window, int runs = 10);
+int run_playback_benchmark(MainWindow& window, int runs = 20);
 
 }  // namespace automode::studio
