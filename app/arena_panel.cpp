@@ -12,6 +12,7 @@
 #include <QVBoxLayout>
 
 #include "views/arena_view.h"
+#include "views/snapshot_interpolation.h"
 #include "views/series_plot.h"
 
 namespace automode::studio {
@@ -156,25 +157,42 @@ void ArenaPanel::reload() {
     slider_->setRange(0, playback_.totalTicks());
     slider_->setValue(0);
   }
-  views::ArenaSnapshot s;
-  if (playback_.takeSnapshot(s)) view_->setSnapshot(s);
-  plot_->append(0, s.objective);
-  objective_->setText(QString::number(s.objective, 'g', 6));
+  previous_ = {};
+  current_ = {};
+  if (playback_.takeSnapshot(current_)) view_->setSnapshot(current_);
+  plot_->append(0, current_.objective);
+  objective_->setText(QString::number(current_.objective, 'g', 6));
   updateButtons();
 }
 
 void ArenaPanel::onFrame() {
   if (!playback_.loaded()) return;
-  const double rtf = playback_.measuredRealTimeFactor();
-  rtf_->setText(playback_.playing() ? tr("real-time factor %1").arg(rtf, 0, 'f', rtf < 10 ? 2 : 0) : QString());
   const double tick_s = world_ ? world_->task.tick_s : 0.1;
   views::ArenaSnapshot s;
-  if (playback_.takeSnapshot(s)) {
-    view_->setSnapshot(s);
-    ++frames_shown_;
-    plot_->append(s.time_s, s.objective);
-    objective_->setText(QString::number(s.objective, 'g', 6));
+  const bool fresh = playback_.takeSnapshot(s);
+  if (fresh) {
+    previous_ = std::move(current_);
+    current_ = std::move(s);
+    since_current_.restart();
+    plot_->append(current_.time_s, current_.objective);
+    objective_->setText(QString::number(current_.objective, 'g', 6));
   }
+  // a tick slower than a frame: show the swarm part of the way from the previous tick to this one
+  const double speed = playback_.speed();
+  const double tick_wall_ms = speed > 0 ? 1000 * tick_s / speed : 0;
+  const bool smooth = playback_.playing() && tick_wall_ms > frames_->interval() && !previous_.robots.empty() &&
+                      previous_.tick + 1 == current_.tick;
+  if (smooth) {
+    view_->setSnapshot(views::interpolate_snapshots(previous_, current_, since_current_.elapsed() / tick_wall_ms));
+    ++frames_shown_;
+  } else if (fresh) {
+    view_->setSnapshot(current_);
+    ++frames_shown_;
+  }
+  // labels and slider: every frame while watching, four times a second when visualisation is off
+  if (!playback_.visualisation() && playback_.playing() && ++quiet_frames_ % 15 != 0) return;
+  const double rtf = playback_.measuredRealTimeFactor();
+  rtf_->setText(playback_.playing() ? tr("real-time factor %1").arg(rtf, 0, 'f', rtf < 10 ? 2 : 0) : QString());
   const int tick = playback_.tick();
   time_->setText(tr("%1 / %2 s").arg(tick * tick_s, 0, 'f', 1).arg(playback_.totalTicks() * tick_s, 0, 'f', 0));
   if (playback_.playing() || slider_->value() < tick) {

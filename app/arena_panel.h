@@ -2,6 +2,7 @@
 /// The arena view with its playback controls: play/pause, step, reset, seed, a log-spaced speed
 /// ladder (0.1× … 1000×, max) with the measured real-time factor, visualisation on/off, overlays,
 /// a time slider to scrub a run, and the objective's value and plot beside the view.
+#include <QElapsedTimer>
 #include <QWidget>
 #include <memory>
 
@@ -39,7 +40,7 @@ class ArenaPanel : public QWidget {
   views::ArenaView* view() { return view_; }
   QSlider* timeSlider() { return slider_; }
   QComboBox* speedChoice() { return speed_; }
-  /// snapshots handed to the view so far (frame-rate measurement)
+  /// distinct pictures handed to the view so far (frame-rate measurement)
   long framesShown() const { return frames_shown_; }
 
  signals:
@@ -75,6 +76,9 @@ class ArenaPanel : public QWidget {
   QSlider* slider_;
   QTimer* frames_;
   long frames_shown_ = 0;
+  long quiet_frames_ = 0;
+  views::ArenaSnapshot previous_, current_;  ///< the last two ticks received, for smooth slow motion
+  QElapsedTimer since_current_;
 };
 
 }  // namespace automode::studio

@@ -19,16 +19,11 @@ namespace automode::studio {
 
 namespace {
 
-/// Runs the event loop until `done` or `timeout_ms` of wall time (the benchmark, not a test).
-template <class Done>
-void spin_until(Done done, int timeout_ms) {
-  QElapsedTimer clock;
-  clock.start();
-  while (!done() && clock.elapsed() < timeout_ms) {
-    QEventLoop loop;
-    QTimer::singleShot(1, &loop, &QEventLoop::quit);
-    loop.exec();
-  }
+/// Runs the event loop for `ms` of wall time (the benchmark, not a test).
+void run_event_loop_for(int ms) {
+  QEventLoop loop;
+  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+  loop.exec();
 }
 
 }  // namespace
@@ -59,8 +54,12 @@ int run_playback_benchmark(MainWindow& window, int runs) {
     // the studio: the arena panel's own controller, its frame timer and event loop running
     if (!playback->load(world, design, static_cast<uint64_t>(k))) return 2;
     const auto start = std::chrono::steady_clock::now();
-    playback->play();
-    spin_until([&] { return playback->finished(); }, 600'000);
+    {  // the event loop sleeps until the run's end arrives, as the studio's does
+      QEventLoop loop;
+      QObject::connect(playback, &PlaybackController::runFinished, &loop, &QEventLoop::quit);
+      playback->play();
+      loop.exec();
+    }
     gui_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (playback->finalScore() != r->score) ++mismatches;
   }
@@ -81,7 +80,7 @@ int run_playback_benchmark(MainWindow& window, int runs) {
   QElapsedTimer wall;
   wall.start();
   playback->play();
-  spin_until([] { return false; }, 5000);
+  run_event_loop_for(5000);
   const double fps = (arena->framesShown() - frames_before) * 1000.0 / wall.elapsed();
   playback->pause();
   std::printf("1x, visualisation on: %.1f frames shown per second, real-time factor %.2f\n", fps,
