@@ -56,18 +56,28 @@ Expected<std::unique_ptr<Simulation>> Simulation::create(const World& world, con
     if (static_cast<int>(options.initial_poses.size()) != world.task.robot_count)
       return Error{"initial poses: expected " + std::to_string(world.task.robot_count) + " robots, got " +
                    std::to_string(options.initial_poses.size())};
-    return std::unique_ptr<Simulation>(new Simulation(world, design, seed, options, options.initial_poses));
   }
-  RandomStream placement(seed, StreamKind::Placement, 0);
-  auto poses = place_robots(world.geometry, world.task.robot_count, placement);
-  if (!poses) return poses.error();
-  return std::unique_ptr<Simulation>(new Simulation(world, design, seed, options, std::move(*poses)));
+  const ModelPerturbation& perturbation = options.perturbation;
+  if (perturbation.warmup_ticks > 0 && !perturbation.warmup_design)
+    return Error{"pre-run of " + std::to_string(perturbation.warmup_ticks) + " ticks without a pre-run design"};
+  std::unique_ptr<Simulation> sim;
+  if (!options.initial_poses.empty()) {
+    sim.reset(new Simulation(world, design, seed, options, options.initial_poses));
+  } else {
+    RandomStream placement(seed, StreamKind::Placement, 0);
+    auto poses = place_robots(world.geometry, world.task.robot_count, placement);
+    if (!poses) return poses.error();
+    sim.reset(new Simulation(world, design, seed, options, std::move(*poses)));
+  }
+  if (perturbation.warmup_ticks > 0) sim->warm_up(*perturbation.warmup_design, perturbation.warmup_ticks);
+  return sim;
 }
 
 Simulation::Simulation(const World& world, const Design& design, uint64_t seed, const SimulationOptions& options,
                        std::vector<Pose> poses)
     : world_(world),
       design_(design),
+      controller_(&design),
       options_(options),
       seed_(seed),
       n_(static_cast<int>(poses.size())),
@@ -77,12 +87,36 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
   states_.assign(n_, 0);
   streams_.reserve(n_);
   for (int i = 0; i < n_; ++i) streams_.emplace_back(seed, static_cast<uint64_t>(i + 1));
+  // the perturbation's per-robot parameters, always drawn in this order from PSEUDO so that each
+  // one is the same whichever others are on; U(a, a) = a exactly, so the design model is untouched
+  const ModelPerturbation& pert = options.perturbation;
+  draws_.resize(n_);
+  for (int i = 0; i < n_; ++i) {
+    RandomStream pseudo(seed, StreamKind::Pseudo, static_cast<uint64_t>(i + 1));
+    RobotDraws& d = draws_[i];
+    for (double& g : d.wheel_gain) g = pseudo.uniform(pert.wheel_gain_min, pert.wheel_gain_max);
+    for (double& g : d.prox_gain) g = pseudo.uniform(pert.proximity_gain_min, pert.proximity_gain_max);
+    d.rab_bias_cm = pseudo.uniform(pert.rab_range_bias_min_cm, pert.rab_range_bias_max_cm);
+  }
+  const SensorDirections& labelled = sensor_directions();
+  for (int k = 0; k < 8; ++k) {
+    if (pert.proximity_cast_angles) {
+      ray_angle_[k] = wrap_signed((11.25 + 45.0 * k) * std::numbers::pi / 180.0);
+      ray_c_[k] = std::cos(ray_angle_[k]);
+      ray_s_[k] = std::sin(ray_angle_[k]);
+    } else {
+      ray_angle_[k] = kSensorAngles[k];
+      ray_c_[k] = labelled.c[k];
+      ray_s_[k] = labelled.s[k];
+    }
+  }
+  rab_loss_ = pert.rab_loss_probability.value_or(world.task.rab.loss_probability);
+  prox_noise_ = pert.proximity_noise.value_or(options.sensor_noise);
+  light_noise_ = pert.light_noise.value_or(options.sensor_noise);
+  ground_noise_ = pert.ground_noise.value_or(options.sensor_noise);
   rm_.resize(n_);
-  for (int i = 0; i < n_; ++i) rm_[i].reset(static_cast<uint8_t>(i + 1));
   executors_.resize(n_);
-  if (design.kind == Design::Kind::Fsm)
-    for (auto& e : executors_) e.reset(&design.compiled);
-  commands_.assign(n_, {});
+  restart_controllers(design);
   readings_.assign(n_, {});
   packets_.resize(n_);
   close_.resize(n_);
@@ -110,6 +144,27 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
   // tick 1 commands are zero, so its act phase needs no contact pairs
 }
 
+void Simulation::restart_controllers(const Design& controller) {
+  controller_ = &controller;
+  for (int i = 0; i < n_; ++i) rm_[i].reset(static_cast<uint8_t>(i + 1));
+  if (controller.kind == Design::Kind::Fsm)
+    for (auto& e : executors_) e.reset(&controller.compiled);
+  commands_.assign(n_, {});
+  states_.assign(n_, 0);
+}
+
+void Simulation::warm_up(const Design& controller, int ticks) {
+  // the world runs on (streams continue), but nothing is observed: no objective, hash or penetration
+  restart_controllers(controller);
+  for (int k = 0; k < ticks; ++k) {
+    act_and_move();
+    media();
+    sense_and_control();
+  }
+  // the design starts as at the start of any run: fresh RM1.2 layers, initial states, zero command
+  restart_controllers(design_);
+}
+
 bool Simulation::step() {
   if (tick_ >= total_ticks_) return false;
   ++tick_;
@@ -126,8 +181,8 @@ void Simulation::act_and_move() {
     double l = std::clamp(commands_[i].left, -kMaxWheelSpeed, kMaxWheelSpeed);
     double r = std::clamp(commands_[i].right, -kMaxWheelSpeed, kMaxWheelSpeed);
     const double nl = rng.normal(), nr = rng.normal();  // drawn every tick, so streams stay aligned
-    l *= 1 + options_.wheel_noise_sd * nl;
-    r *= 1 + options_.wheel_noise_sd * nr;
+    l *= draws_[i].wheel_gain[0] * (1 + options_.wheel_noise_sd * nl);
+    r *= draws_[i].wheel_gain[1] * (1 + options_.wheel_noise_sd * nr);
     const double v = (l + r) / 2;
     omega_[i] = (r - l) / epuck::kWheelDistance;
     velocity_[i] = heading_[i] * v;
@@ -152,9 +207,17 @@ void Simulation::act_and_move() {
 
 void Simulation::media() {
   const double range = world_.task.rab.range_m;
-  const double loss = world_.task.rab.loss_probability;
+  const double loss = rab_loss_;
   const double far = std::max(range, kCloseReach);
-  const bool noisy = options_.rab_range_noise_cm > 0 || options_.rab_bearing_noise_rad > 0;
+  const ModelPerturbation& pert = options_.perturbation;
+  const bool noisy = options_.rab_range_noise_cm > 0 || options_.rab_bearing_noise_rad > 0 ||
+                     pert.rab_range_bias_min_cm != 0 || pert.rab_range_bias_max_cm != 0;
+  // a noised range is a gap the receiver estimates: never below 0 cm (keeps 1 + range ≥ 1 in RM1.2)
+  auto perturb = [&](RabPacket& p, int receiver) {
+    RandomStream& rng = streams_[receiver].rab_noise;
+    p.range_cm = std::max(0.0, p.range_cm + draws_[receiver].rab_bias_cm + options_.rab_range_noise_cm * rng.normal());
+    p.bearing = wrap_signed(p.bearing + options_.rab_bearing_noise_rad * rng.normal());
+  };
   for (int i = 0; i < n_; ++i) {
     packets_[i].clear();
     close_[i].clear();
@@ -200,18 +263,12 @@ void Simulation::media() {
       const double heading = angle_of(delta);
       if (to_j) {
         RabPacket p{static_cast<uint8_t>(i + 1), range_cm, wrap_signed(heading + std::numbers::pi - poses_[j].theta)};
-        if (noisy) {
-          p.range_cm += options_.rab_range_noise_cm * streams_[j].rab_noise.normal();
-          p.bearing = wrap_signed(p.bearing + options_.rab_bearing_noise_rad * streams_[j].rab_noise.normal());
-        }
+        if (noisy) perturb(p, j);
         packets_[j].push_back(p);
       }
       if (to_i) {
         RabPacket p{static_cast<uint8_t>(j + 1), range_cm, wrap_signed(heading - poses_[i].theta)};
-        if (noisy) {
-          p.range_cm += options_.rab_range_noise_cm * streams_[i].rab_noise.normal();
-          p.bearing = wrap_signed(p.bearing + options_.rab_bearing_noise_rad * streams_[i].rab_noise.normal());
-        }
+        if (noisy) perturb(p, i);
         packets_[i].push_back(p);
       }
     }
@@ -221,7 +278,8 @@ void Simulation::media() {
 void Simulation::sense_proximity(int i) {
   const Vec2 c = position(poses_[i]);
   const double ct = heading_[i].x, st = heading_[i].y;
-  const SensorDirections& dirs = sensor_directions();
+  const std::array<double, 8>& ray_c = ray_c_;
+  const std::array<double, 8>& ray_s = ray_s_;
   std::array<double, 8> d;
   d.fill(epuck::kProxRayLength + 1);
   // neighbours: in the robot frame each ray k runs along u_k from 0.036 to 0.086 m
@@ -230,8 +288,8 @@ void Simulation::sense_proximity(int i) {
     const Vec2 m = position(poses_[j]) - c;
     const double mx = ct * m.x + st * m.y, my = -st * m.x + ct * m.y;
     for (int k = 0; k < 8; ++k) {
-      const double along = dirs.c[k] * mx + dirs.s[k] * my;
-      const double perp = dirs.c[k] * my - dirs.s[k] * mx;
+      const double along = ray_c[k] * mx + ray_s[k] * my;
+      const double perp = ray_c[k] * my - ray_s[k] * mx;
       if (perp * perp >= r2) continue;
       const double half = std::sqrt(r2 - perp * perp);
       const double exit = along + half - epuck::kProxRingRadius;
@@ -249,7 +307,7 @@ void Simulation::sense_proximity(int i) {
     for (int side = 0; side < 12; ++side)
       if (arena.apothem() - dot(c, arena.normal(side)) < epuck::kProxReach) sides[side_count++] = side;
     for (int k = 0; k < 8 && side_count > 0; ++k) {
-      const Vec2 dir = rotate({dirs.c[k], dirs.s[k]}, ct, st);
+      const Vec2 dir = rotate({ray_c[k], ray_s[k]}, ct, st);
       const Vec2 origin = c + dir * epuck::kProxRingRadius;
       for (int q = 0; q < side_count; ++q) {
         const Vec2 n = arena.normal(sides[q]);
@@ -264,14 +322,16 @@ void Simulation::sense_proximity(int i) {
   for (const StaticBox& box : world_.geometry.boxes()) {
     if (box.is_wall || box.box.distance(c) >= epuck::kProxReach) continue;
     for (int k = 0; k < 8; ++k) {
-      const Vec2 dir = rotate({dirs.c[k], dirs.s[k]}, ct, st);
+      const Vec2 dir = rotate({ray_c[k], ray_s[k]}, ct, st);
       const double t = ray_hits_box(box, c + dir * epuck::kProxRingRadius, dir, epuck::kProxRayLength);
       if (t >= 0) d[k] = std::min(d[k], t);
     }
   }
-  const double nu = options_.sensor_noise;
+  const double nu = prox_noise_;
   RandomStream& rng = streams_[i].prox;
-  for (int k = 0; k < 8; ++k) readings_[i].proximity[k] = clip01(proximity_response(d[k]) + nu * (2 * rng.uniform() - 1));
+  const std::array<double, 8>& gain = draws_[i].prox_gain;
+  for (int k = 0; k < 8; ++k)
+    readings_[i].proximity[k] = clip01(gain[k] * proximity_response(d[k]) + nu * (2 * rng.uniform() - 1));
 }
 
 void Simulation::sense_light(int i) {
@@ -305,10 +365,10 @@ void Simulation::sense_light(int i) {
     if (blocked) continue;
     const Vec2 seg = lxy - c;
     const double distance = std::sqrt(length_squared(seg) + light.z * light.z);
-    const double f = light_factor(distance, light.intensity);
+    const double f = light_factor(distance, light.intensity * options_.perturbation.light_intensity_factor);
     if (f > 0) add_light_contribution(values, wrap_signed(angle_of(seg) - pose.theta), f);
   }
-  const double nu = options_.sensor_noise;
+  const double nu = light_noise_;
   RandomStream& rng = streams_[i].light;
   for (int k = 0; k < 8; ++k) readings_[i].light[k] = clip01(values[k] + nu * (2 * rng.uniform() - 1));
 }
@@ -317,12 +377,15 @@ void Simulation::sense_ground(int i) {
   const Pose& pose = poses_[i];
   const double c = heading_[i].x, s = heading_[i].y;
   const double offsets[3] = {epuck::kGroundSensorY, 0.0, -epuck::kGroundSensorY};
-  const double nu = options_.sensor_noise;
+  const double nu = ground_noise_;
+  const std::optional<double>& gray = options_.perturbation.ground_gray;
   RandomStream& rng = streams_[i].ground;
   for (int k = 0; k < 3; ++k) {
     const Vec2 local{epuck::kGroundSensorX, offsets[k]};
     const Vec2 p = position(pose) + rotate(local, c, s);
-    readings_[i].ground[k] = clip01(world_.geometry.floor_luminance(p) + nu * (2 * rng.uniform() - 1));
+    double luminance = world_.geometry.floor_luminance(p);
+    if (gray && luminance == kLuminanceGray) luminance = *gray;
+    readings_[i].ground[k] = clip01(luminance + nu * (2 * rng.uniform() - 1));
   }
 }
 
@@ -333,15 +396,15 @@ void Simulation::sense_and_control() {
     sense_ground(i);
     readings_[i].packets = packets_[i];
     rm_[i].update(readings_[i]);
-    switch (design_.kind) {
+    switch (controller_->kind) {
       case Design::Kind::Fsm:
         commands_[i] = executors_[i].step(rm_[i], streams_[i].control);
         states_[i] = executors_[i].state();
         break;
       case Design::Kind::Network:
-        commands_[i] = evostick_outputs(design_.weights, evostick_inputs(rm_[i], streams_[i].evo_ground));
+        commands_[i] = evostick_outputs(controller_->weights, evostick_inputs(rm_[i], streams_[i].evo_ground));
         break;
-      case Design::Kind::Function: commands_[i] = (*design_.function)(i, rm_[i], streams_[i].control); break;
+      case Design::Kind::Function: commands_[i] = (*controller_->function)(i, rm_[i], streams_[i].control); break;
     }
   }
 }

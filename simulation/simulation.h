@@ -1,6 +1,7 @@
 #pragma once
 /// The mutable state of one run and its tick (robot-model.md §3): act → physics → media →
 /// sense + control → observe. Reads a World and a Design it does not own; one run per thread.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -52,6 +53,8 @@ class Simulation {
   ObjectiveResult finish_objective() { return measure_->finish(); }
   /// F if the run ended now (after tick()), for live display
   ObjectiveResult objective_now() const { return measure_->current(); }
+  /// proximity ray directions cast, in the robot frame (labelled angles, or ARGoS's ring)
+  const std::array<double, 8>& proximity_ray_angles() const { return ray_angle_; }
 
  private:
   Simulation(const World& world, const Design& design, uint64_t seed, const SimulationOptions& options,
@@ -64,9 +67,12 @@ class Simulation {
   void sense_light(int i);
   void sense_ground(int i);
   double static_overlap(int i) const;
+  void warm_up(const Design& controller, int ticks);
+  void restart_controllers(const Design& controller);
 
   const World& world_;
   const Design& design_;
+  const Design* controller_;  ///< design_, or the warm-up design during the pre-run
   SimulationOptions options_;
   uint64_t seed_;
   int n_;
@@ -77,6 +83,16 @@ class Simulation {
   std::vector<Pose> poses_;
   std::vector<int> states_;
   std::vector<RobotStreams> streams_;
+  /// per-robot, per-run draws of the perturbation (all exactly 1 or 0 in the design model)
+  struct RobotDraws {
+    double wheel_gain[2] = {1, 1};
+    std::array<double, 8> prox_gain{};
+    double rab_bias_cm = 0;
+  };
+  std::vector<RobotDraws> draws_;
+  std::array<double, 8> ray_angle_{}, ray_c_{}, ray_s_{};
+  double rab_loss_ = 0;
+  double prox_noise_ = 0, light_noise_ = 0, ground_noise_ = 0;
   std::vector<ReferenceModel12> rm_;
   std::vector<PfsmExecutor> executors_;
   std::vector<WheelCommand> commands_;
