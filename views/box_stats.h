@@ -1,23 +1,12 @@
 #pragma once
-/// Box-plot statistics exactly as R's boxplot.stats (coef 1.5, protocol-and-analysis.md §5.3):
-/// fivenum hinges, whiskers at the most extreme data within 1.5·IQR of the hinges, outliers beyond,
-/// notches median ± 1.58·IQR/√n. Kept apart from the painter so the CLI can print them.
-#include <vector>
+/// R's boxplot.stats for the painters: the Qt-free code lives in core/statistics/box_stats.h (the
+/// study analysis needs it without Qt); these names keep the views' spelling.
+#include "core/statistics/box_stats.h"
 
 namespace automode::views {
 
-struct BoxStats {
-  double lower_whisker = 0, lower_hinge = 0, median = 0, upper_hinge = 0, upper_whisker = 0;
-  double notch_low = 0, notch_high = 0;
-  std::vector<double> outliers;  ///< in the input's order, as R returns them
-  int n = 0;                     ///< values used (NaNs are dropped, as R's NAs; ±inf count)
-};
-
-/// R's fivenum: minimum, lower hinge, median, upper hinge, maximum of the sorted finite-or-infinite
-/// values (NaN for an empty input).
-std::vector<double> fivenum(std::vector<double> values);
-
-/// R's boxplot.stats(values); n = 0 gives NaN statistics and no outliers.
-BoxStats box_stats(std::vector<double> values);
+using automode::box_stats;
+using automode::BoxStats;
+using automode::fivenum;
 
 }  // namespace automode::views

@@ -1,10 +1,10 @@
-#include "views/box_stats.h"
+#include "core/statistics/box_stats.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace automode::views {
+namespace automode {
 
 namespace {
 
@@ -71,4 +71,4 @@ BoxStats box_stats(std::vector<double> values) {
   return s;
 }
 
-}  // namespace automode::views
+}  // namespace automode
