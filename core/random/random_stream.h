@@ -21,6 +21,9 @@ enum class StreamKind : uint64_t {
   Pseudo = 10,
   Measure = 11,
   Design = 12,  ///< optimiser randomness: instance seeds, sampling, evolution
+  StudyDesign = 13,  ///< a study's master seeds of its designs, one per (method, task)
+  Assessment = 14,   ///< a study's assessment seeds s_r, one list per task
+  Schedule = 15,     ///< a study's run order, one stream per (task, environment)
 };
 
 /// SplitMix64 step: advances `state` and returns the next output.
