@@ -15,6 +15,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "core/protocol/study.h"
+#include "core/protocol/study_snapshot.h"
 #include "core/statistics/distributions.h"
 #include "core/statistics/friedman.h"
 #include "core/statistics/friedman_replicates.h"
@@ -268,9 +270,15 @@ Expected<StudyInfo> read_study_info(const std::string& path) {
   if (!in) return info;
   std::ostringstream s;
   s << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(s.str(), nullptr, false);
-  if (j.is_discarded() || !j.is_object()) return Error{path + ": not a JSON object"};
+  const nlohmann::json top = nlohmann::json::parse(s.str(), nullptr, false);
+  if (top.is_discarded() || !top.is_object()) return Error{path + ": not a JSON object"};
   info.found = true;
+  // the runner's snapshot (core/protocol/study_snapshot.h) holds the study file under "study"
+  const bool snapshot = top.contains("format") && top["format"].is_string() && top["format"] == kStudySnapshotFormat;
+  if (snapshot && !top.contains("study")) return Error{path + ": a study run without its \"study\""};
+  const nlohmann::json& j = snapshot ? top["study"] : top;
+  if (!j.is_object()) return Error{path + ": study: not a JSON object"};
+  if (snapshot && top.contains("version") && top["version"].is_string()) info.version = top["version"].get<std::string>();
   auto text = [](const nlohmann::json& v) -> std::string {
     if (v.is_string()) return v.get<std::string>();
     if (v.is_number_unsigned()) return std::to_string(v.get<std::uint64_t>());
@@ -282,10 +290,10 @@ Expected<StudyInfo> read_study_info(const std::string& path) {
   if (j.contains("description")) info.description = text(j["description"]);
   if (j.contains("seed")) info.seed = text(j["seed"]);
   if (j.contains("format")) info.format = text(j["format"]);
-  // tasks are ids, file names, or (when the runner resolved them) objects naming their id
+  // tasks are built-in ids or files, known in runs.csv by their key (study_task_key)
   if (j.contains("tasks") && j["tasks"].is_array())
     for (const nlohmann::json& t : j["tasks"]) {
-      if (t.is_string()) info.tasks.push_back(t.get<std::string>());
+      if (t.is_string()) info.tasks.push_back(study_task_key(t.get<std::string>()));
       else if (t.is_object())
         for (const char* key : {"id", "name", "task"})
           if (t.contains(key) && t[key].is_string()) {

@@ -39,10 +39,12 @@ Expected<std::vector<StudyRun>> read_study_runs(const std::string& path);
 struct StudyInfo {
   bool found = false;
   std::string name, description, seed, format;
+  std::string version;  ///< the studio version that started the run (study.json of a run)
   std::vector<std::string> tasks, methods;  ///< the study's order, used for tables and panels
 };
 
-/// Reads `path` (a missing file gives found = false; a file that is not a JSON object is an error).
+/// Reads `path`: the runner's snapshot (format automode-studio-study-run/1, the study under
+/// "study") or a study file. A missing file gives found = false; one that is not a JSON object is an error.
 Expected<StudyInfo> read_study_info(const std::string& path);
 
 struct AnalysisOptions {

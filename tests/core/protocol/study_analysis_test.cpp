@@ -371,6 +371,22 @@ TEST(StudyAnalysis, StudyInfo) {
   EXPECT_EQ(info->seed, "2015");
   EXPECT_EQ(info->tasks, (std::vector<std::string>{"sca", "lcn"}));
   EXPECT_EQ(info->methods, (std::vector<std::string>{"Chocolate", "C-Human"}));
+  // the runner's study.json: the study file under "study", task files known by their stem
+  {
+    std::ofstream(path) << R"({"format":"automode-studio-study-run/1","version":"9.9","study":{"name":"b","seed":7,
+      "tasks":["SCA","tasks/my-task.json"],"methods":[{"name":"Vanilla"}]},"tasks":{"sca":{}}})";
+  }
+  info = read_study_info(path);
+  ASSERT_TRUE(info.ok()) << info.error().message;
+  EXPECT_EQ(info->name, "b");
+  EXPECT_EQ(info->seed, "7");
+  EXPECT_EQ(info->version, "9.9");
+  EXPECT_EQ(info->tasks, (std::vector<std::string>{"sca", "my-task"}));
+  EXPECT_EQ(info->methods, (std::vector<std::string>{"Vanilla"}));
+  { std::ofstream(path) << R"({"format":"automode-studio-study-run/1"})"; }
+  EXPECT_EQ(read_study_info(path).error().message, path + ": a study run without its \"study\"");
+  { std::ofstream(path) << R"({"format":3,"name":"n"})"; }
+  EXPECT_EQ(read_study_info(path)->name, "n");
   { std::ofstream(path) << "[1, 2"; }
   EXPECT_EQ(read_study_info(path).error().message, path + ": not a JSON object");
 }
