@@ -144,6 +144,7 @@ std::string study_report_html(const StudyAnalysis& a, const StudyInfo& info, con
   meta("tasks", join(a.tasks));
   meta("methods", join(a.methods));
   meta("automode version of the runs", versions);
+  if (!info.version.empty()) meta("automode version that started the study", info.version);
   meta("report written by", std::string("automode ") + AUTOMODE_VERSION);
   meta("significance level", shown(a.alpha));
   h += "</table>\n";
