@@ -33,8 +33,10 @@ struct Sample {
 
 }  // namespace
 
-Expected<ResampledPoses> read_pose_log(std::string_view text, const std::string& source, const TaskDefinition& task) {
+Expected<ResampledPoses> read_pose_log(std::string_view text, const std::string& source, const TaskDefinition& task,
+                                       const PoseLogOptions& options) {
   const int n = task.robot_count;
+  const double reach = task.dodecagon().circumradius() + kPoseLogArenaMargin;
   const int T = task.ticks();
   const double h = task.tick_s;
   auto where = [&](int line) { return source + ":" + std::to_string(line) + ": "; };
@@ -87,12 +89,21 @@ Expected<ResampledPoses> read_pose_log(std::string_view text, const std::string&
     if (!y) return y.error();
     auto theta = num(col_theta, "theta");
     if (!theta) return theta.error();
-    // positions beyond the arena by far, or angles beyond 2π, mean other units (mm, cm, degrees)
-    if (std::fabs(*x) > 2.0 || std::fabs(*y) > 2.0)
-      return Error{where(line_no) + "position (" + std::string(fields[col_x]) + ", " + std::string(fields[col_y]) +
-                   ") is outside the arena: expected metres in the arena frame"};
+    // angles beyond 2π, or positions beyond the arena by far, mean other units (degrees, mm, cm)
+    // or a camera frame without its transform
     if (std::fabs(*theta) > 2 * std::numbers::pi + 1e-6)
       return Error{where(line_no) + "theta " + std::string(fields[col_theta]) + ": expected radians in [-2π, 2π]"};
+    const Pose pose = options.transform.apply({*x, *y, *theta});
+    if (!(std::hypot(pose.x, pose.y) <= reach)) {
+      const std::string raw = "(" + std::string(fields[col_x]) + ", " + std::string(fields[col_y]) + ")";
+      const std::string arena = options.transform.is_identity()
+                                    ? raw
+                                    : raw + " (arena frame (" + format_shortest(pose.x) + ", " + format_shortest(pose.y) + "))";
+      return Error{where(line_no) + "position " + arena + " is outside the arena (at most " +
+                   format_shortest(std::round(reach * 1000) / 1000) + " m from the centre): expected metres in the arena frame" +
+                   (options.transform.is_identity() ? " (centimetres? a camera frame without its metadata transform?)"
+                                                    : " after the metadata's transform")};
+    }
     const double k_real = *t / h;
     const long k = std::lround(k_real);
     if (std::fabs(*t - k * h) > 0.020 || k < 0 || k > T)
@@ -101,20 +112,26 @@ Expected<ResampledPoses> read_pose_log(std::string_view text, const std::string&
     Sample& s = samples[k][*robot - 1];
     if (s.present)
       return Error{where(line_no) + "robot " + std::to_string(*robot) + " has two samples at t = " + format_shortest(k * h)};
-    s = {true, {*x, *y, *theta}};
+    s = {true, pose};
   }
   if (!header) return Error{source + ": empty file: expected the header t,robot,x,y,theta[,state]"};
 
   // fill gaps of up to 5 missing samples; t = 0 is optional (recorded runs start at tick 1)
   ResampledPoses out;
+  auto long_gap = [&](std::string message) -> Expected<ResampledPoses> {
+    if (!options.long_gaps_mark_incomplete) return Error{std::move(message)};
+    ResampledPoses incomplete;
+    incomplete.incomplete = std::move(message);
+    return incomplete;
+  };
   for (int r = 0; r < n; ++r) {
     int last = -1;
     for (int k = 0; k <= T; ++k) {
       if (!samples[k][r].present) continue;
       const int gap = last < 0 ? k - 1 : k - last - 1;  // missing ticks 1..k−1 before the first sample
       if (gap > 5)
-        return Error{source + ": robot " + std::to_string(r + 1) + " has no sample for " + std::to_string(gap) +
-                     " consecutive ticks before t = " + format_shortest(k * h) + " s: at most 5 are interpolated"};
+        return long_gap(source + ": robot " + std::to_string(r + 1) + " has no sample for " + std::to_string(gap) +
+                        " consecutive ticks before t = " + format_shortest(k * h) + " s: at most 5 are interpolated");
       if (last >= 0 && gap > 0) {
         const Pose a = samples[last][r].pose, b = samples[k][r].pose;
         const double dtheta = wrap_signed(b.theta - a.theta);
@@ -129,10 +146,10 @@ Expected<ResampledPoses> read_pose_log(std::string_view text, const std::string&
       }
       last = k;
     }
-    if (last < 0) return Error{source + ": robot " + std::to_string(r + 1) + " has no sample"};
+    if (last < 0) return long_gap(source + ": robot " + std::to_string(r + 1) + " has no sample");
     if (T - last > 5)
-      return Error{source + ": robot " + std::to_string(r + 1) + " has no sample after t = " + format_shortest(last * h) +
-                   " s: the log must reach t = " + format_shortest(task.duration_s) + " s (at most 5 missing samples)"};
+      return long_gap(source + ": robot " + std::to_string(r + 1) + " has no sample after t = " + format_shortest(last * h) +
+                      " s: the log must reach t = " + format_shortest(task.duration_s) + " s (at most 5 missing samples)");
     for (int m = last + 1; m <= T; ++m) {
       samples[m][r] = samples[last][r];
       ++out.interpolated_samples;
