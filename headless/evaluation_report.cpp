@@ -28,11 +28,12 @@ nlohmann::json physics_settings_json(const SimulationOptions& o) {
 }
 
 std::vector<EvaluationResult> run_seeds(const World& world, const Design& design, uint64_t first_seed, int runs,
-                                        int jobs, bool progress, const std::string& label) {
+                                        int jobs, bool progress, const std::string& label,
+                                        const SimulationOptions& options) {
   std::vector<uint64_t> seeds;
   for (int k = 0; k < runs; ++k) seeds.push_back(first_seed + k);
   ProgressBar bar(label, runs);
-  auto results = evaluate_seeds(world, design, seeds, jobs > 0 ? jobs : default_jobs(), {},
+  auto results = evaluate_seeds(world, design, seeds, jobs > 0 ? jobs : default_jobs(), options,
                                 progress ? std::function<void(int)>([&](int done) { bar.update(done); })
                                          : std::function<void(int)>());
   if (progress) bar.finish();
@@ -45,7 +46,8 @@ std::vector<EvaluationResult> run_seeds(const World& world, const Design& design
 }
 
 std::string format_evaluation(const TaskDefinition& task, const std::string& design_text, uint64_t first_seed,
-                              const std::vector<EvaluationResult>& results, const std::string& format) {
+                              const std::vector<EvaluationResult>& results, const std::string& format,
+                              const std::string& environment, const std::string& profile_json) {
   std::vector<double> scores;
   for (const auto& r : results) scores.push_back(r.score);
   double mean = 0;
@@ -61,6 +63,8 @@ std::string format_evaluation(const TaskDefinition& task, const std::string& des
     j["task"] = task.id;
     j["direction"] = direction;
     j["design"] = design_text;
+    j["environment"] = environment;
+    if (!profile_json.empty()) j["pseudo_reality_profile"] = nlohmann::json::parse(profile_json);
     j["seed"] = first_seed;
     j["settings"] = {{"ticks", task.ticks()},
                      {"tick_s", task.tick_s},
@@ -80,7 +84,7 @@ std::string format_evaluation(const TaskDefinition& task, const std::string& des
     }
   } else {
     out << "task " << task.id << " (" << direction << "imise), seeds " << first_seed << ".."
-        << first_seed + results.size() - 1 << "\n";
+        << first_seed + results.size() - 1 << (environment == "simulation" ? "" : ", in " + environment) << "\n";
     out << "design " << design_text << "\n\n";
     char line[256];
     std::snprintf(line, sizeof line, "%8s  %14s  %s\n", "seed", "score", "flags");
