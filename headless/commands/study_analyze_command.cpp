@@ -1,0 +1,100 @@
+// automode study analyze DIR [-o REPORT_DIR] [--rank-within-task]: the study's statistics and report
+// (protocol-and-analysis.md §5). The painters are Qt (views/), so this one command starts a
+// QGuiApplication, on the offscreen platform unless the user chose one.
+#include <QByteArray>
+#include <QGuiApplication>
+#include <QString>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "core/protocol/study_analysis.h"
+#include "headless/cli_error.h"
+#include "headless/command.h"
+#include "views/study_report.h"
+
+namespace automode::cli {
+
+namespace {
+
+struct AnalyzeArgs {
+  std::string dir, report_dir;
+  bool rank_within_task = false;
+};
+
+// Qt's note about a missing XDG_RUNTIME_DIR says nothing to a CLI user; everything else passes
+void quiet_qt_messages(QtMsgType type, const QMessageLogContext&, const QString& message) {
+  if (type != QtFatalMsg && message.startsWith(QStringLiteral("QStandardPaths:"))) return;
+  std::fprintf(stderr, "%s\n", qPrintable(message));
+}
+
+std::string shown(double v, int digits = 4) {
+  return std::isfinite(v) ? QString::number(v, 'g', digits).toStdString() : std::string("NA");
+}
+
+void print_summary(const StudyAnalysis& a, const std::string& report_dir, size_t files) {
+  std::cout << "report: " << report_dir << " (" << files << " files), " << a.runs.size() << " runs\n";
+  auto print = [](const RankAnalysis& r) {
+    std::cout << r.environment << (r.within_task ? " (ranked within task)" : "") << ": k = " << r.k << ", b = " << r.b
+              << ", Friedman T = " << shown(r.statistic) << ", df = " << r.df << ", p = " << shown(r.p_value, 3)
+              << ", CD/b = " << shown(r.cd_expected_rank, 3) << "\n";
+    for (size_t j : r.by_expected_rank()) std::cout << "  " << shown(r.expected_ranks[j]) << "  " << r.methods[j] << "\n";
+  };
+  for (const RankAnalysis& r : a.rankings) print(r);
+  for (const RankAnalysis& r : a.within_task) print(r);
+  if (!a.dropped.empty()) {
+    std::cout << "dropped blocks: " << a.dropped.size() << "\n";
+    for (const DroppedBlock& d : a.dropped) {
+      std::string missing;
+      for (const std::string& m : d.missing) missing += (missing.empty() ? "" : ", ") + m;
+      std::cout << "  " << d.environment << " " << d.task << " run " << d.run_index << ": no run of " << missing << "\n";
+    }
+  }
+}
+
+int analyze(const AnalyzeArgs& args) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(args.dir, ec)) throw UsageError(args.dir + ": not a study directory");
+  const std::string runs_path = (fs::path(args.dir) / "runs.csv").string();
+  if (!fs::exists(runs_path, ec))
+    throw UsageError(args.dir + ": no runs.csv (the assessment phase of `automode study run` writes it)");
+  auto info = read_study_info((fs::path(args.dir) / "study.json").string());
+  if (!info) throw UsageError(info.error().message);
+  auto runs = read_study_runs(runs_path);
+  if (!runs) throw UsageError(runs.error().message);
+  AnalysisOptions options;
+  options.rank_within_task = args.rank_within_task;
+  options.methods = info->methods;
+  options.tasks = info->tasks;
+  auto analysis = analyze_study(std::move(*runs), options);
+  if (!analysis) throw UsageError(runs_path + ": " + analysis.error().message);
+
+  const std::string report_dir = args.report_dir.empty() ? (fs::path(args.dir) / "report").string() : args.report_dir;
+  if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", QByteArrayLiteral("offscreen"));
+  qInstallMessageHandler(quiet_qt_messages);
+  static int argc = 1;
+  static char name[] = "automode";
+  static char* argv[] = {name, nullptr};
+  QGuiApplication app(argc, argv);  // fonts for the painters
+  auto written = views::write_study_report(*analysis, *info, report_dir, args.dir);
+  if (!written) throw UsageError(written.error().message);
+  print_summary(*analysis, report_dir, written->size());
+  return kExitOk;
+}
+
+}  // namespace
+
+void register_study_analyze(CLI::App& study_app, Action& action) {
+  auto* c = study_app.add_subcommand("analyze", "Friedman ranks, notched boxplots and an HTML report of a study directory");
+  auto args = std::make_shared<AnalyzeArgs>();
+  c->add_option("DIR", args->dir, "the study's output directory (holds runs.csv)")->required();
+  c->add_option("-o,--out", args->report_dir, "report directory (default DIR/report)");
+  c->add_flag("--rank-within-task", args->rank_within_task,
+              "also rank all runs of a task together (Friedman with replicates), as a sensitivity check");
+  c->callback([&action, args] { action = [args] { return analyze(*args); }; });
+}
+
+}  // namespace automode::cli
