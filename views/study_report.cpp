@@ -182,6 +182,7 @@ std::string study_report_html(const StudyAnalysis& a, const StudyInfo& info, con
   }
 
   h += "<h2>Dropped blocks</h2>\n";
+  for (const std::string& note : a.notes) h += "<p class=\"note\">" + html_escape(note) + "</p>\n";
   if (a.dropped.empty()) {
     h += "<p>None: every (task, run index) block was complete.</p>\n";
   } else {

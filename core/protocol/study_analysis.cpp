@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "core/protocol/study.h"
+#include "core/protocol/study_record.h"
 #include "core/protocol/study_snapshot.h"
 #include "core/statistics/distributions.h"
 #include "core/statistics/friedman.h"
@@ -35,28 +36,6 @@ const std::array<const char*, 11> kColumns = {"order", "task",  "environment", "
 
 Error at(const std::string& source, int line, const std::string& what) {
   return Error{source + ":" + std::to_string(line) + ": " + what};
-}
-
-// One CSV record on one line (RFC 4180 quotes, no line breaks inside a field).
-std::optional<std::vector<std::string>> split_csv(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted) {
-      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
-      else if (ch == '"') quoted = false;
-      else fields.back() += ch;
-    } else if (ch == '"' && fields.back().empty()) {
-      quoted = true;
-    } else if (ch == ',') {
-      fields.emplace_back();
-    } else {
-      fields.back() += ch;
-    }
-  }
-  if (quoted) return std::nullopt;
-  return fields;
 }
 
 std::string lower(std::string s) {
@@ -82,12 +61,7 @@ bool has_flag(const std::string& flags, const std::string& flag) {
   return false;
 }
 
-std::string quote_csv(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
+std::string quote_csv(const std::string& s) { return csv_field(s); }
 
 // `preferred` first (those present), then the rest in order of first appearance
 std::vector<std::string> ordered(const std::vector<std::string>& seen, const std::vector<std::string>& preferred) {
@@ -174,7 +148,8 @@ const BoxSummary* StudyAnalysis::box(const std::string& environment, const std::
   return nullptr;
 }
 
-Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const std::string& source) {
+Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const std::string& source,
+                                                 std::vector<std::string>* warnings) {
   std::vector<StudyRun> runs;
   std::vector<int> column(kColumns.size(), -1);
   size_t n_fields = 0;
@@ -190,8 +165,14 @@ Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const 
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    const auto fields = split_csv(line);
-    if (!fields) return at(source, line_no, "unterminated quoted field");
+    // the runner ends every row with its newline: a last line without one was cut by a kill
+    if (!terminated && header) {
+      if (warnings) warnings->push_back(source + ":" + std::to_string(line_no) + ": unfinished last line left out");
+      break;
+    }
+    std::vector<std::string> split;
+    if (!split_csv_line(line, split)) return at(source, line_no, "unterminated quoted field");
+    const std::vector<std::string>* fields = &split;
     if (!header) {
       for (size_t c = 0; c < kColumns.size(); ++c) {
         auto it = std::find(fields->begin(), fields->end(), kColumns[c]);
@@ -204,14 +185,13 @@ Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const 
       header = true;
       continue;
     }
-    const std::string torn = terminated ? "" : " (an unfinished last line?)";
     if (fields->size() != n_fields)
-      return at(source, line_no, std::to_string(fields->size()) + " fields, the header has " + std::to_string(n_fields) + torn);
+      return at(source, line_no, std::to_string(fields->size()) + " fields, the header has " + std::to_string(n_fields));
     auto field = [&](size_t c) -> const std::string& { return (*fields)[static_cast<size_t>(column[c])]; };
     StudyRun r;
     r.line = line_no;
     const auto order = parse_integral(field(0));
-    if (!order || *order < 0) return at(source, line_no, "order: \"" + field(0) + "\" is not a whole number ≥ 0" + torn);
+    if (!order || *order < 0) return at(source, line_no, "order: \"" + field(0) + "\" is not a whole number ≥ 0");
     r.order = *order;
     r.task = field(1);
     r.environment = field(2);
@@ -230,7 +210,7 @@ Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const 
       r.score = kNan;
     } else {
       const auto score = parse_real(field(6));
-      if (!score) return at(source, line_no, "score: \"" + field(6) + "\" is not a number" + torn);
+      if (!score) return at(source, line_no, "score: \"" + field(6) + "\" is not a number");
       r.score = *score;
     }
     r.flags = field(8);
@@ -240,7 +220,7 @@ Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const 
       r.cost = kInf;
     } else {
       const auto cost = parse_real(field(7));
-      if (!cost) return at(source, line_no, "cost: \"" + field(7) + "\" is neither a number nor inf" + torn);
+      if (!cost) return at(source, line_no, "cost: \"" + field(7) + "\" is neither a number nor inf");
       r.cost = *cost;
     }
     r.major_failure = std::isinf(r.cost) || has_flag(r.flags, "major_failure");
@@ -256,12 +236,12 @@ Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const 
   return runs;
 }
 
-Expected<std::vector<StudyRun>> read_study_runs(const std::string& path) {
+Expected<std::vector<StudyRun>> read_study_runs(const std::string& path, std::vector<std::string>* warnings) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error{path + ": cannot read the file"};
   std::ostringstream s;
   s << in.rdbuf();
-  return parse_study_runs(s.str(), path);
+  return parse_study_runs(s.str(), path, warnings);
 }
 
 Expected<StudyInfo> read_study_info(const std::string& path) {

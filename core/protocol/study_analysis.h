@@ -30,10 +30,12 @@ struct StudyRun {
 };
 
 /// Reads runs.csv text; `source` names the file in messages ("DIR/runs.csv:7: cost: …").
-/// The header must hold the contract's columns (any order; extra columns are ignored).
-Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const std::string& source);
+/// The header must hold the contract's columns (any order; extra columns are ignored). A last
+/// line without its newline (a study killed mid-write) is left out and named in `warnings`.
+Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const std::string& source,
+                                                 std::vector<std::string>* warnings = nullptr);
 /// Reads and parses the file at `path`.
-Expected<std::vector<StudyRun>> read_study_runs(const std::string& path);
+Expected<std::vector<StudyRun>> read_study_runs(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 /// What DIR/study.json tells the report (all optional: the analysis needs only runs.csv).
 struct StudyInfo {
@@ -107,6 +109,8 @@ struct StudyAnalysis {
   bool rank_within_task = false;
   /// the versions found in runs.csv, in order of first appearance
   std::vector<std::string> versions;
+  /// what the reader left out (parse warnings), shown with the dropped blocks
+  std::vector<std::string> notes;
   const BoxSummary* box(const std::string& environment, const std::string& task, const std::string& method) const;
 };
 

@@ -63,14 +63,17 @@ int analyze(const AnalyzeArgs& args) {
     throw UsageError(args.dir + ": no runs.csv (the assessment phase of `automode study run` writes it)");
   auto info = read_study_info((fs::path(args.dir) / "study.json").string());
   if (!info) throw UsageError(info.error().message);
-  auto runs = read_study_runs(runs_path);
+  std::vector<std::string> warnings;
+  auto runs = read_study_runs(runs_path, &warnings);
   if (!runs) throw UsageError(runs.error().message);
+  for (const std::string& w : warnings) std::cerr << "automode: warning: " << w << "\n";
   AnalysisOptions options;
   options.rank_within_task = args.rank_within_task;
   options.methods = info->methods;
   options.tasks = info->tasks;
   auto analysis = analyze_study(std::move(*runs), options);
   if (!analysis) throw UsageError(runs_path + ": " + analysis.error().message);
+  analysis->notes = warnings;
 
   const std::string report_dir = args.report_dir.empty() ? (fs::path(args.dir) / "report").string() : args.report_dir;
   if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", QByteArrayLiteral("offscreen"));

@@ -168,6 +168,15 @@ TEST(StudyAnalyzeCli, DefaultReportDirectoryAndWithinTaskCheck) {
   EXPECT_NE(r.out.find("(ranked within task)"), std::string::npos);
 }
 
+TEST(StudyAnalyzeCli, AnUnfinishedLastLineIsLeftOutAndReported) {
+  // a study killed while writing a row: the analysis runs on the finished rows
+  const std::string dir = fixture_dir("study_analyze_torn", std::string(kRuns) + "33,sca,simulation,Choc");
+  const CliResult r = run_cli("study analyze " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: " + dir + "/runs.csv:34: unfinished last line left out"), std::string::npos) << r.err;
+  EXPECT_NE(slurp(dir + "/report/report.html").find("runs.csv:34: unfinished last line left out"), std::string::npos);
+}
+
 TEST(StudyAnalyzeCli, BadInputExitsTwoNamingThePlace) {
   const std::string empty = fixture_dir("study_analyze_empty", "");
   CliResult r = run_cli("study analyze " + empty);

@@ -128,6 +128,20 @@ TEST(StudyAnalysis, ReadsTheContractsColumns) {
   EXPECT_FALSE((*runs)[0].major_failure);
 }
 
+TEST(StudyAnalysis, AnUnfinishedLastLineIsLeftOutWithAWarning) {
+  // the runner ends every row with "\n"; a kill during the write leaves a row without one, even
+  // one that would parse (its last field may be cut)
+  for (const std::string tail : {"2,sca,simu", "2,sca,simulation,M,1,1,2,-2,,h,v"}) {
+    std::vector<std::string> warnings;
+    auto runs = parse_study_runs(kHeader + "1,sca,simulation,M,0,1,2,-2,,h,v\n" + tail, "DIR/runs.csv", &warnings);
+    ASSERT_TRUE(runs.ok()) << runs.error().message;
+    EXPECT_EQ(runs->size(), 1u);
+    EXPECT_EQ(warnings, (std::vector<std::string>{"DIR/runs.csv:3: unfinished last line left out"}));
+  }
+  // a header alone without its newline is still a header
+  EXPECT_TRUE(parse_study_runs(std::string(kStudyRunsHeader), "x").ok());
+}
+
 TEST(StudyAnalysis, ColumnsInAnotherOrderAndQuotedFields) {
   auto runs = parse_study_runs(
       "cost,score,task,environment,method,run_index,seed,order,flags,design_hash,version,extra\r\n"
@@ -159,8 +173,7 @@ TEST(StudyAnalysis, BadInputNamesFileAndLine) {
   EXPECT_EQ(parse_error(kHeader + "1,sca,simulation,M,0,1,2,-inf,,h,v\n"),
             "DIR/runs.csv:2: cost: \"-inf\" is neither a number nor inf");
   EXPECT_EQ(parse_error(kHeader + "1,\"sca,simulation,M,0,1,2,-2,,h,v\n"), "DIR/runs.csv:2: unterminated quoted field");
-  EXPECT_EQ(parse_error(kHeader + "1,sca,simulation,M,0,1,2,-2,,h,v\n2,sca,simu"),
-            "DIR/runs.csv:3: 3 fields, the header has 11 (an unfinished last line?)");
+  EXPECT_EQ(parse_error(kHeader + "1,sca,simulation,M,0,1,2,-2,,h,v\n2,sca,simu\n"), "DIR/runs.csv:3: 3 fields, the header has 11");
   EXPECT_EQ(parse_study_runs(kHeader, "x").ok(), true);
   EXPECT_FALSE(analyze_study({}).ok());
   EXPECT_FALSE(read_study_runs("/nonexistent/runs.csv").ok());
