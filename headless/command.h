@@ -19,6 +19,10 @@ void register_bench(CLI::App& app, Action& action);
 void register_target_runner(CLI::App& app, Action& action);
 void register_design(CLI::App& app, Action& action);
 void register_quality(CLI::App& app, Action& action);
+/// `study` with its subcommands run, check, schedule (study_command.cpp) and analyze
+void register_study(CLI::App& app, Action& action);
+/// `study analyze`, added to the `study` subcommand (study_analyze_command.cpp)
+void register_study_analyze(CLI::App& study_app, Action& action);
 /// the embedded default job run by `automode` with no command
 int run_main_job();
 

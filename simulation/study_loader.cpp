@@ -76,7 +76,8 @@ class Loader {
         const std::string place = m.place + ".designs." + t.key;
         auto f = load_design_file(m.designs.at(t.key));
         if (!f) {
-          error(place, f.error().message);
+          const bool session = m.designs.at(t.key).ends_with(".jsonl") && f.error().message.ends_with("missing design file");
+          error(place, f.error().message + (session ? " (a C-Human session record: record it in the studio's Session panel)" : ""));
           continue;
         }
         if (!f->task.empty() && study_task_key(f->task) != t.key)
