@@ -214,5 +214,40 @@ TEST_F(StudyRunnerTest, ARecordFromAnotherScheduleIsRefused) {
   EXPECT_EQ(r.error().message, dir + "/runs.csv:2: order 1 does not match schedule.csv: the record belongs to another schedule");
 }
 
+TEST_F(StudyRunnerTest, ReusedDesignsAreCopiedFromTheOtherStudy) {
+  const std::string dir = base_ + "/reuse";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  nlohmann::json b = nlohmann::json::parse(R"({
+    "format": "automode-studio-study/1", "name": "tiny-b", "seed": 78, "tasks": ["smoke"],
+    "methods": [{"name": "Vanilla-2", "kind": "vanilla", "budget": 12},
+                {"name": "Vanilla", "kind": "vanilla", "budget": 12},
+                {"name": "C-Human", "kind": "c-human", "designer": "tester"}],
+    "reuse": [{"from": "../out", "methods": ["Vanilla", "C-Human"]}],
+    "assessment": {"runs": 2, "environments": ["simulation"]}})");
+  spit(dir + "/b.json", b.dump());
+  auto r = run_study(loaded(dir + "/b.json"), dir + "/out-b", {});
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->designs_total, 1);  // only Vanilla-2 is designed
+  auto a_rows = parse_designs_csv(slurp(out_ + "/designs.csv"), "a");
+  auto b_rows = parse_designs_csv(slurp(dir + "/out-b/designs.csv"), "b");
+  ASSERT_TRUE(a_rows && b_rows);
+  ASSERT_EQ(b_rows->size(), 3u);
+  EXPECT_EQ((*b_rows)[1].method, "Vanilla");
+  EXPECT_EQ((*b_rows)[1].design, (*a_rows)[0].design);
+  EXPECT_EQ((*b_rows)[1].source, "reuse:../out:designs/vanilla-smoke/design.json");
+  EXPECT_EQ((*b_rows)[2].design_hash, (*a_rows)[2].design_hash);
+  EXPECT_FALSE(fs::exists(dir + "/out-b/designs/vanilla-smoke"));
+  // designs made on another version of the task are not reused
+  nlohmann::json task = nlohmann::json::parse(slurp(out_ + "/study.json"))["tasks"]["smoke"];
+  task["duration_s"] = 30;
+  spit(dir + "/smoke.json", task.dump());
+  b["tasks"] = {"smoke.json"};
+  spit(dir + "/b2.json", b.dump());
+  StudyLoad load = load_study(dir + "/b2.json", StudyCheckPurpose::Run);
+  ASSERT_FALSE(load.ok());
+  EXPECT_EQ(load.first_error(), dir + "/b2.json: reuse[0]: the task smoke of ../out differs from this study's: its designs cannot be reused");
+}
+
 }  // namespace
 }  // namespace automode
