@@ -87,6 +87,7 @@ FsmEditor::FsmEditor(QWidget* parent) : QWidget(parent), document_(new FsmDocume
     QString error;
     if (document_->autoLayout(&error)) canvas_->fitGraph();
   });
+  connect(text_, &FsmTextPane::applied, canvas_, &FsmCanvas::fitGraph);  // a typed FSM is shown whole
 
   // selection: canvas → inspector, and back when the inspector moves the shown state
   connect(canvas_, &FsmCanvas::stateSelected, this, [this](int s) {
