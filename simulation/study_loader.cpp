@@ -1,5 +1,6 @@
 #include "simulation/study_loader.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -86,7 +87,11 @@ class Loader {
         if (f->kind == "session" && f->elapsed_s > st.human_seconds)
           warning(place, m.designs.at(t.key) + ": the session took " + std::to_string(static_cast<long>(f->elapsed_s)) +
                              " s, over the study's human budget of " + std::to_string(static_cast<long>(st.human_seconds)) + " s");
-        if (!m.designer.empty() && !f->designer.empty() && f->designer != m.designer)
+        // a non-expert label names a kind of designer, a session names a person: compare experts only
+        const auto& experts = st.experts;
+        const bool expert_label = std::find(experts.begin(), experts.end(), m.designer) != experts.end() ||
+                                  std::find(experts.begin(), experts.end(), f->designer) != experts.end();
+        if (expert_label && !m.designer.empty() && !f->designer.empty() && f->designer != m.designer)
           warning(place, m.designs.at(t.key) + ": the session's designer is \"" + f->designer + "\", the study says \"" + m.designer + "\"");
         s_.snapshot.fixed_designs.push_back({m.name, t.key, m.kind, m.designs.at(t.key), design_hash(f->text), f->text});
       }
