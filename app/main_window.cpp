@@ -12,6 +12,7 @@
 
 #include "app/arena_panel.h"
 #include "app/design_panel.h"
+#include "app/protocol_panel.h"
 #include "app/seed_test_result.h"
 #include "app/session_panel.h"
 #include "app/task_panel.h"
@@ -48,6 +49,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tests_ = new TestPanel;
   designs_ = new DesignPanel;
   sessions_ = new SessionPanel;
+  protocol_ = new ProtocolPanel;
   auto dock = [this](QWidget* w, const QString& title, Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(title);
@@ -60,7 +62,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QDockWidget* design_dock = dock(designs_, tr("Automatic design"), Qt::BottomDockWidgetArea);
   QDockWidget* session_dock = dock(sessions_, tr("C-Human session"), Qt::BottomDockWidgetArea);
   tabifyDockWidget(test_dock, design_dock);
+  QDockWidget* protocol_dock = dock(protocol_, tr("Protocol"), Qt::BottomDockWidgetArea);
   tabifyDockWidget(design_dock, session_dock);
+  tabifyDockWidget(session_dock, protocol_dock);
   test_dock->raise();
   // the editor and the arena get the room, the docks a strip each (once the window has its size)
   QTimer::singleShot(0, this, [this, test_dock] {
@@ -80,6 +84,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(editor_, &views::FsmEditor::designChanged, sessions_, &SessionPanel::recordEdit);
   connect(tests_, &TestPanel::replayRequested, arena_, &ArenaPanel::replaySeed);
   connect(tests_, &TestPanel::testFinished, sessions_, &SessionPanel::recordTest);
+  // a C-Human session started from a study's roles: its task, its designer, its budget
+  connect(protocol_, &ProtocolPanel::cHumanSessionRequested, this,
+          [this, session_dock](const QString& task, const QString& designer, double budget_s) {
+            if (!loadTask(task)) return;
+            sessions_->setDesigner(designer);
+            sessions_->setBudgetSeconds(budget_s);
+            session_dock->raise();
+          });
   connect(designs_, &DesignPanel::designLoaded, this, [this](const QString& text) { loadDesign(text); });
   connect(arena_, &ArenaPanel::runFinished, this, [this](quint64 seed, double score) {
     statusBar()->showMessage(tr("Run on seed %1 finished: F = %2").arg(seed).arg(score, 0, 'g', 6));

@@ -14,6 +14,7 @@ namespace automode::studio {
 
 class ArenaPanel;
 class DesignPanel;
+class ProtocolPanel;
 class SessionPanel;
 class TaskPanel;
 class TestPanel;
@@ -34,6 +35,7 @@ class MainWindow : public QMainWindow {
   TestPanel* tests() { return tests_; }
   DesignPanel* designs() { return designs_; }
   SessionPanel* sessions() { return sessions_; }
+  ProtocolPanel* protocol() { return protocol_; }
   /// the design the arena plays and tests run: canonical FSM string or "weights:…"
   QString currentDesign() const { return current_design_; }
 
@@ -50,6 +52,7 @@ class MainWindow : public QMainWindow {
   TestPanel* tests_;
   DesignPanel* designs_;
   SessionPanel* sessions_;
+  ProtocolPanel* protocol_;
   QMenu* recent_ = nullptr;
   QString fsm_path_;
   QString current_design_;
