@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "app/design_panel.h"
 #include "app/design_runner.h"
 #include "app/main_window.h"
+#include "app/protocol_panel.h"
 #include "app/session_panel.h"
 #include "app/task_panel.h"
 #include "app/test_panel.h"
@@ -80,6 +82,16 @@ class Tour : public QObject {
           return s->startSession();
         },
         [this] { return save(&window_, "session.png"); },
+        [this] {
+          raise("Protocol");
+          // the reduced Study B: its run directory with the report when there is one, else the file
+          ProtocolPanel* p = window_.protocol();
+          if (!(QFileInfo::exists("runs/study-b-reduced/study.json") && p->openDirectory("runs/study-b-reduced") &&
+                p->analyze()))
+            p->openStudy("resources/studies/study-b-reduced.json");
+          return true;
+        },
+        [this] { return save(&window_, "protocol.png"); },
     };
     connect(&timer_, &QTimer::timeout, this, &Tour::tick);
     timer_.start(100);
