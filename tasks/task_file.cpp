@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/util/number_format.h"
+#include "core/util/text_position.h"
 #include "tasks/objectives/objective_factory.h"
 #include "tasks/region_json.h"
 #include "tasks/task_validator.h"
@@ -149,19 +150,6 @@ TaskDefinition read_task(const nlohmann::json& j) {
   return t;
 }
 
-// line and column (1-based) of a byte offset
-std::pair<size_t, size_t> line_column(std::string_view text, size_t byte) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
 
 }  // namespace
 

@@ -10,34 +10,12 @@
 #include <limits>
 #include <sstream>
 
+#include "core/util/csv.h"
 #include "core/util/number_format.h"
 
 namespace automode {
 
 namespace {
-
-// splits one CSV row; the design (last column) is quoted and may hold spaces
-bool split_row(const std::string& line, std::vector<std::string>& fields) {
-  fields.clear();
-  std::string cur;
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"') quoted = false;
-      else cur += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  fields.push_back(cur);
-  return !quoted;
-}
 
 std::string join_flags(const std::vector<std::string>& flags) {
   std::string s;
@@ -75,7 +53,7 @@ Expected<std::unique_ptr<LedgerEvaluator>> LedgerEvaluator::open(const std::stri
         if (line_no == 1) {
           if (line != kLedgerHeader) return Error{path + ":1: not a run ledger (expected the header " + std::string(kLedgerHeader) + ")"};
         } else {
-          if (!split_row(line, f) || f.size() != 16)
+          if (!split_csv_line(line, f) || f.size() != 16)
             return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: expected 16 fields"};
           auto seed = parse_integral(f[8]);
           auto score = parse_real(f[9]);

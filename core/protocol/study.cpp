@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/util/text_position.h"
+
 namespace automode {
 
 namespace {
@@ -324,19 +326,6 @@ class Reader {
   Study& s_;
 };
 
-// line and column (1-based) of a byte offset
-std::pair<size_t, size_t> line_column(const std::string& text, size_t byte) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
 
 }  // namespace
 

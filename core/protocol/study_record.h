@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/protocol/run_schedule.h"
+#include "core/util/csv.h"
 #include "core/util/expected.h"
 
 namespace automode {
@@ -77,10 +78,5 @@ struct DesignRow {
 std::string designs_csv(const std::vector<DesignRow>& rows);
 Expected<std::vector<DesignRow>> parse_designs_csv(const std::string& text, const std::string& source);
 
-/// CSV of one line: splits RFC 4180 fields (quoted fields may hold commas and doubled quotes);
-/// false for an unterminated quote.
-bool split_csv_line(const std::string& line, std::vector<std::string>& fields);
-/// A field quoted when it holds a comma, a quote or leading/trailing spaces (or always).
-std::string csv_field(const std::string& value, bool always_quote = false);
 
 }  // namespace automode
