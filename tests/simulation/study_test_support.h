@@ -2,6 +2,7 @@
 // A tiny study on the smoke task for the study loader and runner tests: Vanilla and Chocolate
 // at their minimum budgets and a C-Human design from an .fsm file, 2 runs.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,9 +26,10 @@ inline void spit(const std::string& path, const std::string& content) {
   std::ofstream(path, std::ios::binary) << content;
 }
 
-/// A fresh directory under the test temp dir.
+/// A fresh directory under the test temp dir, of this process alone: ctest runs the tests of one
+/// suite as parallel processes, each setting up the suite's shared directory.
 inline std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "study_" + name;
+  const std::string d = ::testing::TempDir() + "study_" + name + "_" + std::to_string(::getpid());
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
