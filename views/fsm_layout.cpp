@@ -53,15 +53,25 @@ std::string layout_dot(const Pfsm& fsm) {
   return dot + "}";
 }
 
+namespace {
+/// One Graphviz context for the whole process: Graphviz 2.42's text-size estimate keeps a font
+/// name of the last context in a static, so a second context after gvFreeContext reads freed
+/// memory (found by ASan). Layouts run on the GUI thread only.
+GVC_t* graphviz_context() {
+  static GVC_t* const context = gvContext();
+  return context;
+}
+}  // namespace
+
 FsmLayout layout_fsm(const Pfsm& fsm) {
   FsmLayout result;
   if (fsm.states.empty()) return result;
   const std::string dot = layout_dot(fsm);
-  std::unique_ptr<GVC_t, int (*)(GVC_t*)> gvc(gvContext(), gvFreeContext);
+  GVC_t* const gvc = graphviz_context();
   if (!gvc) return {{}, "Graphviz: could not create a context"};
   Agraph_t* graph = agmemread(dot.c_str());
   if (!graph) return {{}, "Graphviz could not read the DOT text of the FSM"};
-  if (gvLayout(gvc.get(), graph, "dot") != 0) {
+  if (gvLayout(gvc, graph, "dot") != 0) {
     agclose(graph);
     return {{}, "Graphviz could not lay out the FSM (is the dot layout plugin installed?)"};
   }
@@ -79,7 +89,7 @@ FsmLayout layout_fsm(const Pfsm& fsm) {
     min_x = std::min(min_x, p.x());
     min_y = std::min(min_y, p.y());
   }
-  gvFreeLayout(gvc.get(), graph);
+  gvFreeLayout(gvc, graph);
   agclose(graph);
   if (!result.ok()) {
     result.positions.clear();
