@@ -10,6 +10,7 @@
 #include <QSpinBox>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "views/arena_view.h"
 #include "views/snapshot_interpolation.h"
@@ -18,6 +19,9 @@
 namespace automode::studio {
 
 namespace {
+/// F for the label; "–" at a scrubbed tick whose F was not computed
+QString objective_text(double f) { return std::isnan(f) ? QStringLiteral("–") : QString::number(f, 'g', 6); }
+
 QString speed_name(double s) {
   if (s == PlaybackController::kMaxSpeed) return QObject::tr("max");
   return QString::number(s) + QStringLiteral("×");
@@ -161,7 +165,7 @@ void ArenaPanel::reload() {
   current_ = {};
   if (playback_.takeSnapshot(current_)) view_->setSnapshot(current_);
   plot_->append(0, current_.objective);
-  objective_->setText(QString::number(current_.objective, 'g', 6));
+  objective_->setText(objective_text(current_.objective));
   updateButtons();
 }
 
@@ -175,7 +179,7 @@ void ArenaPanel::onFrame() {
     current_ = std::move(s);
     since_current_.restart();
     plot_->append(current_.time_s, current_.objective);
-    objective_->setText(QString::number(current_.objective, 'g', 6));
+    objective_->setText(objective_text(current_.objective));
   }
   // a tick slower than a frame: show the swarm part of the way from the previous tick to this one
   const double speed = playback_.speed();
@@ -194,7 +198,7 @@ void ArenaPanel::onFrame() {
   const double rtf = playback_.measuredRealTimeFactor();
   rtf_->setText(playback_.playing() ? tr("real-time factor %1").arg(rtf, 0, 'f', rtf < 10 ? 2 : 0) : QString());
   const int tick = playback_.tick();
-  time_->setText(tr("%1 / %2 s").arg(tick * tick_s, 0, 'f', 1).arg(playback_.totalTicks() * tick_s, 0, 'f', 0));
+  showTime(tick);
   if (playback_.playing() || slider_->value() < tick) {
     const QSignalBlocker block(slider_);
     slider_->setValue(tick);
@@ -208,7 +212,11 @@ void ArenaPanel::onScrub(int tick) {
   if (!playback_.historySnapshot(tick, s)) return;
   view_->clearTrails();
   view_->setSnapshot(s);
-  objective_->setText(QString::number(s.objective, 'g', 6));
+  objective_->setText(objective_text(s.objective));
+  showTime(tick);
+}
+
+void ArenaPanel::showTime(int tick) {
   const double tick_s = world_ ? world_->task.tick_s : 0.1;
   time_->setText(tr("%1 / %2 s").arg(tick * tick_s, 0, 'f', 1).arg(playback_.totalTicks() * tick_s, 0, 'f', 0));
 }
@@ -218,7 +226,8 @@ void ArenaPanel::showFinalPlot() {
   const double tick_s = world_ ? world_->task.tick_s : 0.1;
   std::vector<QPointF> series;
   series.reserve(values.size());
-  for (size_t t = 0; t < values.size(); ++t) series.emplace_back(t * tick_s, values[t]);
+  for (size_t t = 0; t < values.size(); ++t)
+    if (!std::isnan(values[t])) series.emplace_back(t * tick_s, values[t]);  // F is kept for shown ticks
   plot_->setSeries(std::move(series));
 }
 

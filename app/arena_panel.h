@@ -53,6 +53,7 @@ class ArenaPanel : public QWidget {
   void onScrub(int tick);
   void updateButtons();
   void showFinalPlot();
+  void showTime(int tick);
 
   PlaybackController playback_;
   std::shared_ptr<const World> world_;

@@ -45,7 +45,7 @@ int run_playback_benchmark(MainWindow& window, int runs) {
   PlaybackController* playback = arena->playback();
   arena->speedChoice()->setCurrentIndex(arena->speedChoice()->count() - 1);  // max
   playback->setVisualisation(false);
-  double headless_ms = 0, gui_ms = 0;
+  double headless_ms = 0, gui_ms = 0, gui_sim_ms = 0;
   int mismatches = 0;
   for (int k = 1; k <= runs; ++k) {
     auto r = evaluate_run(*world, *design, static_cast<uint64_t>(k));
@@ -61,6 +61,7 @@ int run_playback_benchmark(MainWindow& window, int runs) {
       loop.exec();
     }
     gui_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    gui_sim_ms += 1000 * playback->lastPlaySeconds();
     if (playback->finalScore() != r->score) ++mismatches;
   }
   const double headless_per = headless_ms / runs, gui_per = gui_ms / runs;
@@ -69,6 +70,10 @@ int run_playback_benchmark(MainWindow& window, int runs) {
               seconds * 1000 / headless_per);
   std::printf("studio, max, vis off: %.2f ms per evaluation, real-time factor %.0f (%.1f %% of headless)\n", gui_per,
               seconds * 1000 / gui_per, 100 * headless_per / gui_per);
+  const double sim_per = gui_sim_ms / runs;
+  std::printf("studio, max, vis off, play to last tick: %.2f ms per evaluation (%.1f %% of headless); the rest is the\n"
+              "  end of the run on the GUI thread (final plot, status, session record) before the event loop returns\n",
+              sim_per, 100 * headless_per / sim_per);
   std::printf("scores equal to headless: %d of %d\n", runs - mismatches, runs);
 
   // 1x with visualisation: snapshots shown per second of wall time

@@ -1,6 +1,7 @@
 #include "app/playback_controller.h"
 
 #include <chrono>
+#include <limits>
 
 namespace automode::studio {
 
@@ -56,9 +57,9 @@ bool PlaybackController::load(std::shared_ptr<const World> world, std::shared_pt
     history_.poses.reserve(frames * history_.robots);
     history_.states.reserve(frames * history_.robots);
     history_.objective.reserve(frames);
-    recordFrame();
     latest_ = views::take_snapshot(*sim_, tick_s_);
     snapshot_fresh_ = true;
+    recordFrame(latest_.objective);
   }
   startThread();
   return true;
@@ -70,6 +71,10 @@ void PlaybackController::reset() {
 
 void PlaybackController::play() {
   if (!sim_ || finished_) return;
+  {
+    std::lock_guard lock(step_mutex_);
+    play_started_ = Clock::now();
+  }
   playing_ = true;
   ++pacing_epoch_;
   wake_.notify_all();
@@ -99,12 +104,12 @@ void PlaybackController::setSpeed(double factor) {
   wake_.notify_all();
 }
 
-void PlaybackController::recordFrame() {
+void PlaybackController::recordFrame(double objective) {
   const auto poses = sim_->poses();
   const auto states = sim_->states();
   history_.poses.insert(history_.poses.end(), poses.begin(), poses.end());
   history_.states.insert(history_.states.end(), states.begin(), states.end());
-  history_.objective.push_back(sim_->objective_now().value);
+  history_.objective.push_back(objective);
 }
 
 void PlaybackController::advance(bool single) {
@@ -112,20 +117,22 @@ void PlaybackController::advance(bool single) {
   if (!single && !playing_.load()) return;  // paused between the loop's check and this tick
   sim_->step();  // only the run thread touches the live run while the thread exists
   std::lock_guard lock(mutex_);
-  recordFrame();
   tick_ = sim_->tick();
-  // a single step always shows its result; while playing only when the view asked and wants pictures
-  if (snapshot_wanted_.load() && (visualisation_.load() || !playing_.load())) {
+  const bool last = sim_->tick() >= total_ticks_;
+  // a single step always shows its result; while playing only when the view asked and wants
+  // pictures. F is computed only then: for the coverage tasks it costs about 1 ms per tick.
+  const bool snapshot = last || (snapshot_wanted_.load() && (visualisation_.load() || !playing_.load()));
+  if (snapshot) {
     latest_ = views::take_snapshot(*sim_, tick_s_);
     snapshot_wanted_ = false;
     snapshot_fresh_ = true;
   }
-  if (sim_->tick() >= total_ticks_) {
+  recordFrame(snapshot ? latest_.objective : std::numeric_limits<double>::quiet_NaN());
+  if (last) {
     finished_ = true;
     playing_ = false;
-    latest_ = views::take_snapshot(*sim_, tick_s_);
-    snapshot_fresh_ = true;
-    final_score_ = sim_->objective_now().value;
+    final_score_ = latest_.objective;
+    last_play_s_ = seconds_since(play_started_);
     const double score = final_score_.load();
     QMetaObject::invokeMethod(this, [this, score] {
       emit playingChanged(false);

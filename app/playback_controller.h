@@ -4,6 +4,7 @@
 /// The GUI thread never touches the live Simulation: it asks for snapshots and reads the history.
 #include <QObject>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -17,7 +18,8 @@
 
 namespace automode::studio {
 
-/// The run's pose, state and objective at every tick so far (index = tick).
+/// The run's pose and state at every tick so far (index = tick), and F at the ticks that were
+/// shown (NaN at the others: F of a coverage task costs about 1 ms, too much for every tick).
 struct PlaybackHistory {
   int robots = 0;
   std::vector<Pose> poses;      ///< tick-major: poses[tick·robots + i]
@@ -58,15 +60,17 @@ class PlaybackController : public QObject {
   uint64_t seed() const { return seed_; }
   /// F at the end of the run (valid once finished())
   double finalScore() const { return final_score_.load(); }
+  /// wall seconds from the last play() to the run's last tick, when that play() ran it to the end
+  double lastPlaySeconds() const { return last_play_s_.load(); }
   /// simulated seconds per wall second over the last half second of playing
   double measuredRealTimeFactor() const { return rtf_.load(); }
 
   /// Latest full snapshot, and asks the run thread for a fresh one. Returns false if nothing new.
   bool takeSnapshot(views::ArenaSnapshot& out);
-  /// Snapshot rebuilt from the history at `tick` (poses, states, objective; no sensor overlays).
+  /// Snapshot rebuilt from the history at `tick` (poses, states, F or NaN; no sensor overlays).
   bool historySnapshot(int tick, views::ArenaSnapshot& out) const;
   int historyFrames() const;
-  /// F at every tick simulated so far
+  /// F at every tick simulated so far; NaN where no snapshot was taken
   std::vector<double> objectiveHistory() const;
 
  signals:
@@ -80,7 +84,7 @@ class PlaybackController : public QObject {
   void runLoop();
   /// one tick with history and snapshot (run thread); while playing, not once pause() has begun
   void advance(bool single);
-  void recordFrame();
+  void recordFrame(double objective);
 
   std::shared_ptr<const World> world_;
   std::shared_ptr<const Design> design_;
@@ -103,6 +107,8 @@ class PlaybackController : public QObject {
   std::atomic<double> speed_{1.0};
   std::atomic<double> rtf_{0};
   std::atomic<double> final_score_{0};
+  std::atomic<double> last_play_s_{0};
+  std::chrono::steady_clock::time_point play_started_;
   std::atomic<int> tick_{0};
   std::atomic<int> pacing_epoch_{0};  ///< bumped when speed or play state changes: restart pacing
   views::ArenaSnapshot latest_;
