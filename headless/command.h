@@ -19,6 +19,7 @@ void register_bench(CLI::App& app, Action& action);
 void register_target_runner(CLI::App& app, Action& action);
 void register_design(CLI::App& app, Action& action);
 void register_quality(CLI::App& app, Action& action);
+void register_export(CLI::App& app, Action& action);
 /// `study` with its subcommands run, check, schedule (study_command.cpp) and analyze
 void register_study(CLI::App& app, Action& action);
 /// `study analyze`, added to the `study` subcommand (study_analyze_command.cpp)

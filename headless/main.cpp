@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   register_target_runner(app, action);
   register_design(app, action);
   register_quality(app, action);
+  register_export(app, action);
   register_study(app, action);
 
   std::vector<std::string> args = normalise_arguments(argc, argv);
