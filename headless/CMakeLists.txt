@@ -1,5 +1,14 @@
 file(GLOB_RECURSE CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER CLI_SOURCES EXCLUDE REGEX "/controller_host/")
 find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(automode ${CLI_SOURCES})
 # automode_views: the study report's painters (study analyze renders them offscreen)
 target_link_libraries(automode PRIVATE automode_simulation automode_views CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::GRAPHVIZ MPI::MPI_CXX)
+# where `automode controller new` finds the in-tree SDK header for the skeleton's CMakeLists.txt
+target_compile_definitions(automode PRIVATE AUTOMODE_SDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}/core/sdk"
+  AUTOMODE_SDK_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/include")
+
+# one process per run that loads a U-Human controller library (simulation/controller_process.h)
+add_executable(automode-controller-host controller_host/controller_host.cpp)
+target_link_libraries(automode-controller-host PRIVATE automode_core ${CMAKE_DL_LIBS})
+add_dependencies(automode automode-controller-host)

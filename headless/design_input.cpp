@@ -39,6 +39,11 @@ void add_design_options(CLI::App* c, DesignInput& in) {
   c->add_option("--fsm-file", in.fsm_file, "a file holding the FSM string");
   c->add_option("--weights", in.weights, "EvoStick network: 50 weights (one argument)");
   c->add_option("--weights-file", in.weights_file, "a file holding the 50 EvoStick weights");
+  c->add_option("--controller", in.controller,
+                "a U-Human controller library (.so) built against automode/controller.h (`automode controller new`)");
+  c->add_option("--controller-timeout", in.controller_timeout_s,
+                "seconds one tick of the controller may take before the run is stopped as hung")
+      ->check(CLI::Range(0.01, 3600.0));
   c->add_flag("--lenient", in.lenient, "unknown tokens and values outside the design space become warnings");
   c->add_flag("--legacy-absolute-targets", in.legacy_targets, "read numeric targets as absolute state indices (pre-2017)");
 }
@@ -55,9 +60,21 @@ Design weights_from_text(std::string text, const std::string& source) {
 
 LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm) {
   const int given = !in.fsm.empty() + !in.fsm_file.empty() + !in.weights.empty() + !in.weights_file.empty() +
-                    !in.design_file.empty();
-  if (given > 1) throw UsageError("give one design: --design, --fsm, --fsm-file, --weights or --weights-file");
+                    !in.design_file.empty() + !in.controller.empty();
+  if (given > 1)
+    throw UsageError("give one design: --design, --fsm, --fsm-file, --weights, --weights-file or --controller");
   LoadedDesign out;
+  if (!in.controller.empty()) {
+    ExternalController c;
+    c.library = in.controller;
+    c.step_timeout_s = in.controller_timeout_s;
+    // a library without the entry point or with another ABI is bad input, found before any run
+    auto name = check_controller_library(c);
+    if (!name) throw UsageError(name.error().message);
+    out.design = Design::from_external(c);
+    out.text = std::string(kControllerPrefix) + in.controller;
+    return out;
+  }
   if (!in.design_file.empty()) {
     const nlohmann::json j = nlohmann::json::parse(read_file(in.design_file), nullptr, false);
     if (j.is_discarded() || !j.is_object() || !j.contains("best") || !j["best"].is_object())

@@ -23,16 +23,19 @@ struct DesignInput {
   std::string fsm_file;
   std::string weights;
   std::string weights_file;
+  std::string controller;  ///< a U-Human controller library (.so)
+  double controller_timeout_s = 2.0;
   bool lenient = false;
   bool legacy_targets = false;
 };
 
-/// Registers --fsm, --fsm-file, --weights, --weights-file, --lenient, --legacy-absolute-targets.
+/// Registers --design, --fsm, --fsm-file, --weights, --weights-file, --controller, --controller-timeout,
+/// --lenient, --legacy-absolute-targets.
 void add_design_options(CLI::App* command, DesignInput& input);
 
 struct LoadedDesign {
   Design design;
-  std::string text;  ///< canonical FSM string, or the weights as text
+  std::string text;  ///< canonical FSM string, the weights as text, or "controller:" + the library path
   std::vector<std::string> warnings;
 };
 

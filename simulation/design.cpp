@@ -1,5 +1,6 @@
 #include "simulation/design.h"
 
+#include <cctype>
 #include <sstream>
 
 #include "core/design/run_request.h"
@@ -30,7 +31,21 @@ Design Design::from_function(ControllerFunction function) {
   return d;
 }
 
+Design Design::from_external(ExternalController controller) {
+  Design d;
+  d.kind = Kind::External;
+  d.external = std::make_shared<const ExternalController>(std::move(controller));
+  return d;
+}
+
 Expected<Design> parse_design(const std::string& text) {
+  if (text.rfind(kControllerPrefix, 0) == 0) {
+    ExternalController c;
+    c.library = text.substr(kControllerPrefix.size());
+    while (!c.library.empty() && std::isspace(static_cast<unsigned char>(c.library.back()))) c.library.pop_back();
+    if (c.library.empty()) return Error{"controller: expected the path of a controller library after 'controller:'"};
+    return Design::from_external(std::move(c));
+  }
   if (text.rfind(kWeightsPrefix, 0) == 0) {
     std::istringstream in(text.substr(kWeightsPrefix.size()));
     EvoWeights w{};

@@ -14,6 +14,7 @@ Expected<EvaluationResult> evaluate_run(const World& world, const Design& design
   Simulation& s = **sim;
   while (s.tick() < s.total_ticks()) {
     s.step();
+    if (!s.failure().empty()) return Error{"seed " + std::to_string(seed) + ": " + s.failure()};
     if (on_tick) on_tick(s);
   }
   ObjectiveResult objective = s.finish_objective();

@@ -69,7 +69,14 @@ Expected<std::unique_ptr<Simulation>> Simulation::create(const World& world, con
     if (!poses) return poses.error();
     sim.reset(new Simulation(world, design, seed, options, std::move(*poses)));
   }
+  if (design.kind == Design::Kind::External) {
+    auto process = ControllerProcess::start(*design.external, sim->n_, sim->dt_);
+    if (!process) return process.error();
+    sim->process_ = std::move(*process);
+    sim->restart_controllers(design);
+  }
   if (perturbation.warmup_ticks > 0) sim->warm_up(*perturbation.warmup_design, perturbation.warmup_ticks);
+  if (!sim->failure_.empty()) return Error{sim->failure_};
   return sim;
 }
 
@@ -151,6 +158,13 @@ void Simulation::restart_controllers(const Design& controller) {
     for (auto& e : executors_) e.reset(&controller.compiled);
   commands_.assign(n_, {});
   states_.assign(n_, 0);
+  if (controller.kind == Design::Kind::External && process_) {
+    // the controller continues each robot's CONTROL stream from where the simulation has it
+    std::vector<std::array<uint64_t, 4>> states;
+    for (const RobotStreams& s : streams_) states.push_back(s.control.state());
+    auto reset = process_->reset(states);
+    if (!reset) failure_ = reset.error().message;
+  }
 }
 
 void Simulation::warm_up(const Design& controller, int ticks) {
@@ -166,13 +180,13 @@ void Simulation::warm_up(const Design& controller, int ticks) {
 }
 
 bool Simulation::step() {
-  if (tick_ >= total_ticks_) return false;
+  if (tick_ >= total_ticks_ || !failure_.empty()) return false;
   ++tick_;
   act_and_move();
   media();
   sense_and_control();
   observe();
-  return tick_ < total_ticks_;
+  return tick_ < total_ticks_ && failure_.empty();
 }
 
 void Simulation::act_and_move() {
@@ -389,13 +403,28 @@ void Simulation::sense_ground(int i) {
   }
 }
 
+void Simulation::sense(int i) {
+  sense_proximity(i);
+  sense_light(i);
+  sense_ground(i);
+  readings_[i].packets = packets_[i];
+  rm_[i].update(readings_[i]);
+}
+
 void Simulation::sense_and_control() {
+  if (controller_->kind == Design::Kind::External) {
+    // the whole swarm in one round trip to the controller's process
+    for (int i = 0; i < n_; ++i) sense(i);
+    if (!failure_.empty() || !process_) return;
+    auto done = process_->step(tick_, rm_, commands_);
+    if (!done) {
+      failure_ = done.error().message;
+      commands_.assign(n_, {});
+    }
+    return;
+  }
   for (int i = 0; i < n_; ++i) {
-    sense_proximity(i);
-    sense_light(i);
-    sense_ground(i);
-    readings_[i].packets = packets_[i];
-    rm_[i].update(readings_[i]);
+    sense(i);
     switch (controller_->kind) {
       case Design::Kind::Fsm:
         commands_[i] = executors_[i].step(rm_[i], streams_[i].control);
@@ -405,6 +434,7 @@ void Simulation::sense_and_control() {
         commands_[i] = evostick_outputs(controller_->weights, evostick_inputs(rm_[i], streams_[i].evo_ground));
         break;
       case Design::Kind::Function: commands_[i] = (*controller_->function)(i, rm_[i], streams_[i].control); break;
+      case Design::Kind::External: break;  // handled above
     }
   }
 }

@@ -33,8 +33,10 @@ class Simulation {
   static Expected<std::unique_ptr<Simulation>> create(const World& world, const Design& design, uint64_t seed,
                                                       const SimulationOptions& options = {});
 
-  /// Runs one tick; returns false once the task's T ticks are done.
+  /// Runs one tick; returns false once the task's T ticks are done or the run has failed.
   bool step();
+  /// Why the run stopped early (a U-Human controller crashed, hung or gave a bad speed); empty if not.
+  const std::string& failure() const { return failure_; }
   /// Ticks done so far (0 before the first step).
   int tick() const { return tick_; }
   int total_ticks() const { return total_ticks_; }
@@ -63,6 +65,7 @@ class Simulation {
   void media();
   void sense_and_control();
   void observe();
+  void sense(int i);
   void sense_proximity(int i);
   void sense_light(int i);
   void sense_ground(int i);
@@ -110,6 +113,8 @@ class Simulation {
   PenetrationMonitor penetration_;
   double tick_max_robot_robot_ = 0;
   uint64_t hash_ = 1469598103934665603ULL;
+  std::unique_ptr<ControllerProcess> process_;  ///< the U-Human controller's host, for External designs
+  std::string failure_;
 };
 
 }  // namespace automode

@@ -1,6 +1,7 @@
 #pragma once
 /// Per-run, per-robot, per-purpose random streams (robot-model.md §12): SplitMix64-derived
 /// xoshiro256** generators and the studio's own portable primitive draws.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -40,6 +41,13 @@ class RandomStream {
   RandomStream() : RandomStream(0, StreamKind::Placement, 0) {}
   /// Stream for (run seed, kind, robot index); robot index 0 for per-run streams.
   RandomStream(uint64_t run_seed, StreamKind kind, uint64_t robot_index);
+  /// The generator's whole state, so that another process can continue the same stream.
+  std::array<uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  static RandomStream from_state(const std::array<uint64_t, 4>& state) {
+    RandomStream r;
+    for (int k = 0; k < 4; ++k) r.s_[k] = state[k];
+    return r;
+  }
 
   uint64_t next() {
     const uint64_t result = rotl(s_[1] * 5, 7) * 9;

@@ -1,0 +1,82 @@
+#pragma once
+/// The messages between a run and its controller host process (automode-controller-host), over one
+/// AF_UNIX stream socket. Both ends are built from this tree on the same machine, so values travel
+/// in native layout. Every message is a header {code, payload bytes} and its payload.
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace automode::wire {
+
+inline constexpr uint32_t kMagic = 0x414d4348;  // "AMCH"
+inline constexpr uint32_t kProtocol = 1;
+/// the file descriptor on which the host finds its socket
+inline constexpr int kHostFd = 3;
+
+enum class Op : uint32_t {
+  Load = 1,   ///< magic, protocol, robot count, control step, max speed, library path → name
+  Reset = 2,  ///< per robot the 4 words of its CONTROL stream → nothing
+  Step = 3,   ///< tick, per robot its RM1 inputs → per robot two wheel speeds
+};
+
+enum class Reply : uint32_t { Ok = 0, Failed = 1 };
+
+struct Header {
+  uint32_t code = 0;
+  uint32_t size = 0;
+};
+
+/// Appends raw values to a payload.
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes_.insert(bytes_.end(), p, p + sizeof v);
+  }
+  void put_string(const std::string& s) {
+    put(static_cast<uint32_t>(s.size()));
+    bytes_.insert(bytes_.end(), s.begin(), s.end());
+  }
+  std::vector<unsigned char>& bytes() { return bytes_; }
+  void clear() { bytes_.clear(); }
+
+ private:
+  std::vector<unsigned char> bytes_;
+};
+
+/// Reads raw values from a payload; `ok()` turns false on a short payload instead of overrunning.
+class Reader {
+ public:
+  Reader(const unsigned char* data, size_t size) : p_(data), end_(data + size) {}
+  template <class T>
+  T get() {
+    T v{};
+    if (static_cast<size_t>(end_ - p_) < sizeof v) {
+      ok_ = false;
+      return v;
+    }
+    std::memcpy(&v, p_, sizeof v);
+    p_ += sizeof v;
+    return v;
+  }
+  std::string get_string() {
+    const uint32_t n = get<uint32_t>();
+    if (!ok_ || static_cast<size_t>(end_ - p_) < n) {
+      ok_ = false;
+      return {};
+    }
+    std::string s(reinterpret_cast<const char*>(p_), n);
+    p_ += n;
+    return s;
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  const unsigned char* p_;
+  const unsigned char* end_;
+  bool ok_ = true;
+};
+
+}  // namespace automode::wire

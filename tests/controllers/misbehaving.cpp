@@ -1,0 +1,32 @@
+// One library per way of misbehaving, chosen at compile time by MISBEHAVE (tests/CMakeLists.txt).
+#include <automode/controller.h>
+
+#include <csignal>
+#include <limits>
+#include <stdexcept>
+
+using namespace automode::sdk;
+
+class Misbehaving : public Controller {
+ public:
+  void reset() override { tick_ = 0; }
+  Wheels step(const Inputs&, Random&) override {
+    if (++tick_ < 5) return {0.05, 0.05};
+#if MISBEHAVE == 1
+    std::raise(SIGSEGV);
+#elif MISBEHAVE == 2
+    for (;;) __asm__ __volatile__("");  // spins without being optimised away
+#elif MISBEHAVE == 3
+    return {std::numeric_limits<double>::quiet_NaN(), 0};
+#elif MISBEHAVE == 4
+    return {0.05, 0.2};
+#elif MISBEHAVE == 5
+    throw std::runtime_error("boom");
+#endif
+    return {};
+  }
+
+ private:
+  int tick_ = 0;
+};
+AUTOMODE_CONTROLLER(Misbehaving)
