@@ -20,6 +20,8 @@ void register_target_runner(CLI::App& app, Action& action);
 void register_design(CLI::App& app, Action& action);
 void register_quality(CLI::App& app, Action& action);
 void register_export(CLI::App& app, Action& action);
+/// `controller new` (a U-Human skeleton project) and `controller check LIB`
+void register_controller(CLI::App& app, Action& action);
 /// `study` with its subcommands run, check, schedule (study_command.cpp) and analyze
 void register_study(CLI::App& app, Action& action);
 /// `study analyze`, added to the `study` subcommand (study_analyze_command.cpp)

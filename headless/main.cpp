@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   register_quality(app, action);
   register_export(app, action);
   register_study(app, action);
+  register_controller(app, action);
 
   std::vector<std::string> args = normalise_arguments(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without argv[0]
