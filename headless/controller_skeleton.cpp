@@ -101,7 +101,7 @@ const char* kRun = R"skeleton(#!/bin/sh
 # Build @NAME@, score it on a task and show it in the studio: the U-Human loop.
 #   ./run.sh [TASK] [RUNS]     TASK: a built-in task id or a task file (default @TASK@), RUNS (default 10)
 #   NO_SHOW=1 ./run.sh         score only, do not open the studio
-# Every build and every scoring is appended to log.jsonl; the scores are kept in runs/.
+# Every build and every scoring is appended to log.jsonl; the scores and the source scored are kept in runs/.
 set -eu
 cd "$(dirname "$0")"
 task=${1:-@TASK@}
@@ -118,12 +118,15 @@ else
   exit 1
 fi
 
+# the scores, with a copy of the source that produced them
 mkdir -p runs
-out="runs/$(date -u +%Y%m%dT%H%M%SZ)-$task.json"
-"$automode" evaluate --controller build/lib@NAME@.so --task "$task" --runs "$runs" --format json > "$out.tmp"
-mv "$out.tmp" "$out"
-printf '{"event":"evaluate","time":"%s","task":"%s","runs":%s,"result":"%s"}\n' "$(now)" "$task" "$runs" "$out" >> log.jsonl
-"$automode" evaluate --controller build/lib@NAME@.so --task "$task" --runs "$runs"
+stamp="runs/$(date -u +%Y%m%dT%H%M%SZ)-$task"
+"$automode" evaluate --controller build/lib@NAME@.so --task "$task" --runs "$runs" --format json > "$stamp.json.tmp"
+mv "$stamp.json.tmp" "$stamp.json"
+cp @NAME@.cpp "$stamp-@NAME@.cpp"
+printf '{"event":"evaluate","time":"%s","task":"%s","runs":%s,"result":"%s.json"}\n' "$(now)" "$task" "$runs" "$stamp" >> log.jsonl
+echo "@NAME@ on $task, seeds 1..$runs ($stamp.json):"
+grep -E '"(mean|median)"' "$stamp.json"
 
 if [ -z "${NO_SHOW:-}" ] && [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec "$studio" --task "$task" --controller build/lib@NAME@.so
