@@ -119,14 +119,18 @@ int run_export(ExportRequest& r) {
   for (const auto& w : d.warnings) std::cerr << "warning: " << w << "\n";
 
   if (r.to == "neat") {
-    if (d.design.kind != Design::Kind::Network)
+    if (d.design.kind == Design::Kind::Fsm)
       throw UsageError(source + ": an FSM cannot be exported as an ARGoS3-NEAT genome; use --to automode or --to argos");
+    if (d.design.kind != Design::Kind::Network)
+      throw UsageError(source + ": only EvoStick designs (50 weights) can be exported as a genome");
     emit(r, neat_genome_text(d.design.weights));
     return kExitOk;
   }
 
-  if (d.design.kind != Design::Kind::Fsm)
+  if (d.design.kind == Design::Kind::Network)
     throw UsageError(source + ": an EvoStick design (50 weights) does not run on automode_controller; use --to neat");
+  if (d.design.kind != Design::Kind::Fsm)
+    throw UsageError(source + ": only FSM and EvoStick designs can be exported");
   auto fsm = automode_fsm_string(d.design.fsm);
   if (!fsm) throw UsageError(source + ": " + fsm.error().message);
   if (r.to == "automode") {
