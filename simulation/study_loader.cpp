@@ -8,6 +8,7 @@
 
 #include "core/protocol/design_file.h"
 #include "core/protocol/study_record.h"
+#include "simulation/design.h"
 #include "tasks/task_catalog.h"
 #include "tasks/task_file.h"
 #include "tasks/task_validator.h"
@@ -66,6 +67,31 @@ class Loader {
         warning("roles." + t.key + ".defined_by", roles->second.defined_by + ", but the task file says it was defined by " + def->defined_by);
       s_.snapshot.task_texts[t.key] = *text;
       s_.tasks.push_back({t.key, *text, std::move(*def)});
+    }
+  }
+
+  // a U-Human design is its library: loaded once in a host here, so that a missing entry point or
+  // another ABI is reported by `study check`; its hash covers the library's bytes, so a rebuilt
+  // controller is not mistaken on resume for the one the study started with
+  void controllers() {
+    const Study& st = s_.study;
+    for (const StudyMethod& m : st.methods) {
+      if (m.kind != "u-human" || m.reused) continue;
+      for (const StudyTask& t : st.tasks) {
+        const std::string place = m.place + ".controllers." + t.key;
+        const std::string& path = m.controllers.at(t.key);
+        ExternalController spec;
+        spec.library = path;
+        auto name = check_controller_library(spec);
+        if (!name) {
+          error(place, name.error().message + " (a U-Human controller: `automode controller new NAME`, then build it)");
+          continue;
+        }
+        std::ifstream in(path, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string text = std::string(kControllerPrefix) + path;
+        s_.snapshot.fixed_designs.push_back({m.name, t.key, m.kind, path, design_hash(text + "\n" + bytes), text});
+      }
     }
   }
 
@@ -210,6 +236,7 @@ StudyLoad load_study(const std::string& path, StudyCheckPurpose purpose) {
   Loader loader(loaded, out.issues);
   loader.tasks();
   loader.human_designs();
+  loader.controllers();
   loader.reuse();
   loader.profile();
   if (has_errors(out.issues)) return out;

@@ -45,8 +45,8 @@ struct StudyLoad {
   std::string first_error() const;
 };
 
-/// Loads and checks a study file. For Check, a method that cannot run yet (U-Human) is a
-/// warning; for Run it is an error.
+/// Loads and checks a study file: its tasks, human design files and U-Human controller libraries
+/// (each loaded once in a controller host), and reused designs.
 StudyLoad load_study(const std::string& path, StudyCheckPurpose purpose);
 
 /// Reloads the study of an output directory from DIR/study.json alone.

@@ -285,7 +285,8 @@ class Runner {
         while (!failure && written < pending.size() && results[written]) {
           const ScheduledRun& p = *pending[written];
           const Expected<EvaluationResult>& x = *results[written];
-          if (!x) {
+          const bool controller_failed = !x && designs.at({p.method, p.task}).kind == Design::Kind::External;
+          if (!x && !controller_failed) {
             failure = Error{"run " + std::to_string(p.order) + " (" + p.method + " on " + p.task + ", " + p.environment + "): " + x.error().message};
             break;
           }
@@ -296,9 +297,18 @@ class Runner {
           rec.method = p.method;
           rec.run_index = p.run_index;
           rec.seed = p.seed;
-          rec.score = x->score;
-          rec.flags = x->flags;
-          rec.cost = run_cost(x->score, w_of(p.task).task.objective.direction == Direction::Max, x->flags);
+          if (controller_failed) {
+            // a U-Human controller that crashes, hangs or gives a bad speed fails its run, not the
+            // study: a major failure (ranked last), its message in the log
+            rec.score = 0;
+            rec.flags = {"major_failure", "controller_failure"};
+            log.event({{"event", "controller_failure"}, {"order", p.order}, {"method", p.method}, {"task", p.task},
+                       {"seed", p.seed}, {"message", x.error().message}});
+          } else {
+            rec.score = x->score;
+            rec.flags = x->flags;
+          }
+          rec.cost = run_cost(rec.score, w_of(p.task).task.objective.direction == Direction::Max, rec.flags);
           rec.design_hash = rows.at({p.method, p.task}).design_hash;
           rec.version = AUTOMODE_VERSION;
           auto a = (*writer)->append(rec);

@@ -142,13 +142,6 @@ class Checker {
   }
 
   void runnable() {
-    for (const StudyMethod& m : s_.methods) {
-      if (m.kind != "u-human") continue;
-      const std::string message = m.name + " (u-human): U-Human controllers are loaded only once issue 6 (compiled controllers) exists; "
-                                  "`automode study run` refuses this study until then";
-      if (purpose_ == StudyCheckPurpose::Run) error(m.place, message);
-      else warning(m.place, message);
-    }
     for (size_t i = 0; i < s_.assessment.environments.size(); ++i)
       if (s_.assessment.environments[i] == "tracking-log")
         warning("assessment.environments[" + std::to_string(i) + "]",

@@ -86,15 +86,39 @@ TEST(StudyLoader, ReuseNeedsTheOtherStudysDesigns) {
                                     "or fix \"from\")");
 }
 
-TEST(StudyLoader, UHumanIsRefusedForARun) {
+TEST(StudyLoader, UHumanControllersAreLoadedAndCheckedWithTheirPlace) {
   const std::string dir = fresh_dir("loader_uhuman");
   nlohmann::json j = tiny_study();
   j["methods"].push_back({{"name", "U-Human"}, {"kind", "u-human"}, {"designer", "x"}, {"controllers", {{"smoke", "libsmoke.so"}}}});
   const std::string path = write_study(dir, j);
-  EXPECT_TRUE(load_study(path, StudyCheckPurpose::Check).ok());
-  const StudyLoad run = load_study(path, StudyCheckPurpose::Run);
-  ASSERT_FALSE(run.ok());
-  EXPECT_NE(run.first_error().find("methods[3]: U-Human (u-human): U-Human controllers are loaded only once issue 6"), std::string::npos);
+  const StudyLoad missing = load_study(path, StudyCheckPurpose::Run);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.first_error().rfind(dir + "/tiny.json: methods[3].controllers.smoke: controller " + dir + "/libsmoke.so: no such file", 0), 0u)
+      << missing.first_error();
+
+  std::filesystem::copy_file(std::string(AUTOMODE_LIB_DIR) + "/libcontroller_no_entry.so", dir + "/libsmoke.so");
+  const StudyLoad no_entry = load_study(path, StudyCheckPurpose::Check);
+  ASSERT_FALSE(no_entry.ok());
+  EXPECT_NE(no_entry.first_error().find("no symbol automode_controller_entry"), std::string::npos) << no_entry.first_error();
+
+  std::filesystem::copy_file(std::string(AUTOMODE_LIB_DIR) + "/libcontroller_still.so", dir + "/libsmoke.so",
+                             std::filesystem::copy_options::overwrite_existing);
+  const StudyLoad good = load_study(path, StudyCheckPurpose::Run);
+  ASSERT_TRUE(good.ok()) << good.first_error();
+  const auto& fixed = good.study->snapshot.fixed_designs;
+  auto row = std::find_if(fixed.begin(), fixed.end(), [](const DesignRow& r) { return r.method == "U-Human"; });
+  ASSERT_NE(row, fixed.end());
+  EXPECT_EQ(row->kind, "u-human");
+  EXPECT_EQ(row->design, "controller:" + dir + "/libsmoke.so");
+
+  // a rebuilt library is another design: its hash covers the bytes
+  std::filesystem::copy_file(std::string(AUTOMODE_LIB_DIR) + "/libcontroller_every_input.so", dir + "/libsmoke.so",
+                             std::filesystem::copy_options::overwrite_existing);
+  const StudyLoad rebuilt = load_study(path, StudyCheckPurpose::Run);
+  ASSERT_TRUE(rebuilt.ok()) << rebuilt.first_error();
+  const auto& again = rebuilt.study->snapshot.fixed_designs;
+  auto row2 = std::find_if(again.begin(), again.end(), [](const DesignRow& r) { return r.method == "U-Human"; });
+  EXPECT_NE(row2->design_hash, row->design_hash);
 }
 
 }  // namespace

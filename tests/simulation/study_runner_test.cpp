@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "core/protocol/study_record.h"
@@ -247,6 +249,35 @@ TEST_F(StudyRunnerTest, ReusedDesignsAreCopiedFromTheOtherStudy) {
   StudyLoad load = load_study(dir + "/b2.json", StudyCheckPurpose::Run);
   ASSERT_FALSE(load.ok());
   EXPECT_EQ(load.first_error(), dir + "/b2.json: reuse[0]: the task smoke of ../out differs from this study's: its designs cannot be reused");
+}
+
+TEST(StudyRunnerUHuman, ACrashingControllerFailsItsRunsNotTheStudy) {
+  const std::string dir = fresh_dir("runner_uhuman");
+  nlohmann::json j = tiny_study();
+  j["methods"] = nlohmann::json::array(
+      {j["methods"][2],
+       {{"name", "U-Still"}, {"kind", "u-human"}, {"designer", "x"}, {"controllers", {{"smoke", "still.so"}}}},
+       {{"name", "U-Crash"}, {"kind", "u-human"}, {"designer", "y"}, {"controllers", {{"smoke", "crash.so"}}}}});
+  const std::string path = write_study(dir, j);
+  std::filesystem::copy_file(std::string(AUTOMODE_LIB_DIR) + "/libcontroller_still.so", dir + "/still.so");
+  std::filesystem::copy_file(std::string(AUTOMODE_LIB_DIR) + "/libcontroller_crash.so", dir + "/crash.so");
+  StudyRunOptions o;
+  o.jobs = 2;
+  auto r = run_study(loaded(path), dir + "/out", o);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_TRUE(r->complete());
+  auto runs = parse_runs_csv(slurp(dir + "/out/runs.csv"), "runs.csv");
+  ASSERT_TRUE(runs.ok()) << runs.error().message;
+  ASSERT_EQ(runs->size(), 6u);
+  for (const RunRecord& run : *runs) {
+    const bool crash = run.method == "U-Crash";
+    EXPECT_EQ(crash, std::find(run.flags.begin(), run.flags.end(), "controller_failure") != run.flags.end()) << run.method;
+    EXPECT_EQ(crash, std::isinf(run.cost)) << run.method;  // ranked as a major failure
+  }
+  // the log says why, with the seed
+  const std::string log = slurp(dir + "/out/log.jsonl");
+  EXPECT_NE(log.find("\"event\":\"controller_failure\""), std::string::npos);
+  EXPECT_NE(log.find("while computing tick 5"), std::string::npos) << log;
 }
 
 }  // namespace

@@ -141,19 +141,11 @@ TEST(StudyChecks, BudgetBelowTheMethodMinimum) {
   EXPECT_EQ(e[0].rfind("methods[0].budget: Chocolate: budget 100 is below Chocolate's minimum of 900", 0), 0u) << e[0];
 }
 
-TEST(StudyChecks, UHumanIsAWarningForCheckAndAnErrorForRun) {
-  const json j = with_u_human(table2_study());
-  const Study s = parse_or_die(j);
-  const auto check = check_study(s, StudyCheckPurpose::Check);
-  ASSERT_EQ(check.size(), 1u);
-  EXPECT_FALSE(check[0].error);
-  EXPECT_EQ(check[0].place, "methods[3]");
-  EXPECT_NE(check[0].message.find("U-Human controllers are loaded only once issue 6"), std::string::npos);
-  const auto run = check_study(s, StudyCheckPurpose::Run);
-  ASSERT_EQ(run.size(), 1u);
-  EXPECT_TRUE(run[0].error);
-  EXPECT_TRUE(has_errors(run));
-  EXPECT_EQ(format_issue("a.json", run[0]).rfind("a.json: methods[3]: U-Human (u-human): ", 0), 0u);
+TEST(StudyChecks, UHumanWithItsRolesIsRunnable) {
+  // the controllers themselves are loaded and checked by simulation/study_loader
+  const Study s = parse_or_die(with_u_human(table2_study()));
+  EXPECT_TRUE(check_study(s, StudyCheckPurpose::Check).empty());
+  EXPECT_TRUE(check_study(s, StudyCheckPurpose::Run).empty());
 }
 
 }  // namespace
