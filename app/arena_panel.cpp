@@ -124,6 +124,11 @@ ArenaPanel::ArenaPanel(QWidget* parent) : QWidget(parent) {
     showFinalPlot();
     emit runFinished(playback_.seed(), score);
   });
+  connect(&playback_, &PlaybackController::runFailed, this, [this](const QString& message) {
+    message_->setText(tr("Run stopped: %1").arg(message));
+    onFrame();
+    emit runFailed(message);
+  });
   updateButtons();
 }
 
@@ -150,7 +155,9 @@ void ArenaPanel::reload() {
   if (!world_ || !design_) return;
   QString error;
   if (!playback_.load(world_, design_, static_cast<uint64_t>(seed_->value()), &error)) {
-    message_->setText(tr("Cannot place the swarm: %1").arg(error));
+    message_->setText(design_->kind == Design::Kind::External ? tr("Cannot start the controller: %1").arg(error)
+                                                                : tr("Cannot place the swarm: %1").arg(error));
+    emit runFailed(error);
     return;
   }
   message_->clear();

@@ -46,6 +46,8 @@ class ArenaPanel : public QWidget {
  signals:
   /// the run ended with F = score (shown, and recorded by a design session)
   void runFinished(quint64 seed, double score);
+  /// the run could not start or stopped early (a failing U-Human controller); the message names the seed
+  void runFailed(const QString& message);
 
  private:
   void reload();

@@ -24,9 +24,12 @@ int main(int argc, char** argv) {
   QCommandLineOption task({"t", "task"}, "Task: a built-in id or a task file (default aac).", "task", "aac");
   QCommandLineOption fsm("fsm", "FSM string to load (default: the paper's Fig. 2 design).", "string");
   QCommandLineOption open("open", "An .fsm file to open.", "file");
+  QCommandLineOption controller("controller",
+                                "A U-Human controller project directory or library (.so) to build, load and play.",
+                                "path");
   QCommandLineOption shots("screenshots", "Save a screenshot of each main view into DIR, then quit.", "dir");
   QCommandLineOption bench("bench-playback", "Measure playback at max speed against headless runs, then quit.");
-  cli.addOptions({task, fsm, open, shots, bench});
+  cli.addOptions({task, fsm, open, controller, shots, bench});
   cli.process(app);
 
   automode::studio::MainWindow window;
@@ -35,7 +38,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "automode-studio: %s\n", qPrintable(error));
     return 2;
   }
-  if (cli.isSet(open)) {
+  if (cli.isSet(controller)) {
+    if (!window.loadController(cli.value(controller), &error)) {
+      std::fprintf(stderr, "automode-studio: --controller: %s\n", qPrintable(error));
+      return 2;
+    }
+  } else if (cli.isSet(open)) {
     if (!window.editor()->openFile(cli.value(open), &error)) {
       std::fprintf(stderr, "automode-studio: %s\n", qPrintable(error));
       return 2;

@@ -11,6 +11,7 @@
 #include <QTimer>
 
 #include "app/arena_panel.h"
+#include "app/controller_panel.h"
 #include "app/design_panel.h"
 #include "app/protocol_panel.h"
 #include "app/seed_test_result.h"
@@ -24,6 +25,7 @@ namespace automode::studio {
 
 QStringList state_labels(const Design& design) {
   QStringList labels;
+  if (design.kind == Design::Kind::External) return {QObject::tr("controller")};
   if (design.kind != Design::Kind::Fsm) return {QObject::tr("network")};
   for (size_t i = 0; i < design.fsm.states.size(); ++i) {
     const ModuleSpec* b = find_behaviour(design.fsm.states[i].behaviour);
@@ -50,6 +52,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   designs_ = new DesignPanel;
   sessions_ = new SessionPanel;
   protocol_ = new ProtocolPanel;
+  controllers_ = new ControllerPanel;
   auto dock = [this](QWidget* w, const QString& title, Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(title);
@@ -65,6 +68,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QDockWidget* protocol_dock = dock(protocol_, tr("Protocol"), Qt::BottomDockWidgetArea);
   tabifyDockWidget(design_dock, session_dock);
   tabifyDockWidget(session_dock, protocol_dock);
+  QDockWidget* controller_dock = dock(controllers_, tr("Controller"), Qt::BottomDockWidgetArea);
+  tabifyDockWidget(protocol_dock, controller_dock);
   test_dock->raise();
   // the editor and the arena get the room, the docks a strip each (once the window has its size)
   QTimer::singleShot(0, this, [this, test_dock] {
@@ -93,8 +98,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             session_dock->raise();
           });
   connect(designs_, &DesignPanel::designLoaded, this, [this](const QString& text) { loadDesign(text); });
+  // the U-Human loop: a rebuilt controller is loaded and played at once
+  connect(controllers_, &ControllerPanel::designRequested, this, [this, controller_dock](const QString& text) {
+    controller_dock->raise();
+    if (loadDesign(text)) arena_->playback()->play();
+  });
+  connect(arena_, &ArenaPanel::runFailed, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("Run stopped: %1").arg(message));
+    if (current_design_.startsWith(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size())))
+      controllers_->recordFailure(message);
+  });
   connect(arena_, &ArenaPanel::runFinished, this, [this](quint64 seed, double score) {
     statusBar()->showMessage(tr("Run on seed %1 finished: F = %2").arg(seed).arg(score, 0, 'g', 6));
+    if (current_design_.startsWith(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()))) {
+      controllers_->recordRun(seed, score);
+      return;  // a U-Human run is not a C-Human session's test
+    }
     // a run watched to its end is a test of one seed for the session record
     SeedTestResult played;
     played.design = current_design_;
@@ -118,8 +137,10 @@ bool MainWindow::loadTask(const QString& name_or_file, QString* error) {
 
 bool MainWindow::loadDesign(const QString& text, QString* error) {
   QString message;
-  if (text.trimmed().startsWith(QString::fromUtf8(kWeightsPrefix.data(), kWeightsPrefix.size()))) {
-    // a network is not editable as a graph: it goes to the arena and the tests only
+  const QString trimmed = text.trimmed();
+  if (trimmed.startsWith(QString::fromUtf8(kWeightsPrefix.data(), kWeightsPrefix.size())) ||
+      trimmed.startsWith(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()))) {
+    // a network or a controller library is not editable as a graph: it goes to the arena and the tests only
     auto design = parse_design(text.trimmed().toStdString());
     if (design) {
       onDesignText(text.trimmed());
@@ -130,6 +151,16 @@ bool MainWindow::loadDesign(const QString& text, QString* error) {
     return true;  // designChanged follows
   }
   statusBar()->showMessage(message);
+  if (error) *error = message;
+  return false;
+}
+
+bool MainWindow::loadController(const QString& path, QString* error) {
+  controllers_->setProject(path);
+  findChild<QDockWidget*>(tr("Controller"))->raise();
+  if (!controllers_->library().isEmpty()) return loadDesign(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()) + controllers_->library(), error);
+  if (controllers_->build()) return true;  // plays once built
+  const QString message = controllers_->log().isEmpty() ? tr("%1: nothing to build").arg(path) : controllers_->log().last().section("  ", 1);
   if (error) *error = message;
   return false;
 }

@@ -13,6 +13,7 @@ class FsmEditor;
 namespace automode::studio {
 
 class ArenaPanel;
+class ControllerPanel;
 class DesignPanel;
 class ProtocolPanel;
 class SessionPanel;
@@ -26,8 +27,11 @@ class MainWindow : public QMainWindow {
 
   /// a task by built-in id or file; false with the message in the status bar
   bool loadTask(const QString& name_or_file, QString* error = nullptr);
-  /// a design in text form: an FSM string (either dialect) goes into the editor, "weights:…" to the arena
+  /// a design in text form: an FSM string (either dialect) goes into the editor, "weights:…" and
+  /// "controller:…" to the arena
   bool loadDesign(const QString& text, QString* error = nullptr);
+  /// a U-Human controller project (built first if it has no library yet) or a .so, in the Controller dock
+  bool loadController(const QString& path, QString* error = nullptr);
 
   views::FsmEditor* editor() { return editor_; }
   ArenaPanel* arena() { return arena_; }
@@ -36,6 +40,7 @@ class MainWindow : public QMainWindow {
   DesignPanel* designs() { return designs_; }
   SessionPanel* sessions() { return sessions_; }
   ProtocolPanel* protocol() { return protocol_; }
+  ControllerPanel* controllers() { return controllers_; }
   /// the design the arena plays and tests run: canonical FSM string or "weights:…"
   QString currentDesign() const { return current_design_; }
 
@@ -53,12 +58,13 @@ class MainWindow : public QMainWindow {
   DesignPanel* designs_;
   SessionPanel* sessions_;
   ProtocolPanel* protocol_;
+  ControllerPanel* controllers_;
   QMenu* recent_ = nullptr;
   QString fsm_path_;
   QString current_design_;
 };
 
-/// "S0 attraction"-style labels for the arena legend; one "network" row for a network
+/// "S0 attraction"-style labels for the arena legend; one "network" or "controller" row otherwise
 QStringList state_labels(const Design& design);
 
 }  // namespace automode::studio

@@ -45,6 +45,7 @@ bool PlaybackController::load(std::shared_ptr<const World> world, std::shared_pt
   total_ticks_ = sim_->total_ticks();
   tick_s_ = world_->task.tick_s;
   finished_ = false;
+  failure_.clear();
   tick_ = 0;
   pending_steps_ = 0;
   final_score_ = 0;
@@ -117,6 +118,17 @@ void PlaybackController::advance(bool single) {
   if (!single && !playing_.load()) return;  // paused between the loop's check and this tick
   sim_->step();  // only the run thread touches the live run while the thread exists
   std::lock_guard lock(mutex_);
+  if (!sim_->failure().empty()) {  // a U-Human controller crashed, hung or gave a bad speed
+    finished_ = true;
+    playing_ = false;
+    failure_ = QString::fromStdString("seed " + std::to_string(seed_) + ": " + sim_->failure());
+    const QString message = failure_;
+    QMetaObject::invokeMethod(this, [this, message] {
+      emit playingChanged(false);
+      emit runFailed(message);
+    }, Qt::QueuedConnection);
+    return;
+  }
   tick_ = sim_->tick();
   const bool last = sim_->tick() >= total_ticks_;
   // a single step always shows its result; while playing only when the view asked and wants
@@ -184,6 +196,11 @@ void PlaybackController::runLoop() {
       window_tick = tick_.load();
     }
   }
+}
+
+QString PlaybackController::failure() const {
+  std::lock_guard lock(mutex_);
+  return failure_;
 }
 
 bool PlaybackController::takeSnapshot(views::ArenaSnapshot& out) {

@@ -58,6 +58,8 @@ class PlaybackController : public QObject {
   int tick() const { return tick_.load(); }
   int totalTicks() const { return total_ticks_; }
   uint64_t seed() const { return seed_; }
+  /// why the run stopped before its last tick (a failing U-Human controller, with the seed); empty if not
+  QString failure() const;
   /// F at the end of the run (valid once finished())
   double finalScore() const { return final_score_.load(); }
   /// wall seconds from the last play() to the run's last tick, when that play() ran it to the end
@@ -76,6 +78,8 @@ class PlaybackController : public QObject {
  signals:
   /// emitted (queued to the GUI thread) when the run reaches its last tick
   void runFinished(double score);
+  /// emitted (queued) when the design failed during the run: the run stops, the studio goes on
+  void runFailed(const QString& message);
   void playingChanged(bool playing);
 
  private:
@@ -108,6 +112,7 @@ class PlaybackController : public QObject {
   std::atomic<double> rtf_{0};
   std::atomic<double> final_score_{0};
   std::atomic<double> last_play_s_{0};
+  QString failure_;  ///< guarded by mutex_
   std::chrono::steady_clock::time_point play_started_;
   std::atomic<int> tick_{0};
   std::atomic<int> pacing_epoch_{0};  ///< bumped when speed or play state changes: restart pacing
