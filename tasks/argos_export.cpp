@@ -80,8 +80,9 @@ void write_walls(XmlOut& x, const TaskDefinition& task) {
   const Dodecagon d = task.dodecagon();
   const double a = d.apothem(), t = task.arena.wall_thickness_m, h = task.arena.wall_height_m;
   const double length = 2 * (a + t) * std::tan(std::numbers::pi / 12);  // the outer side: corners close
-  x.comment(2, "Dodecagonal arena, side " + num(task.arena.side_m) + " m: 12 walls " + num(t) + " m thick, " + num(h) +
-                   " m high, " + num(length) + " m long, inner faces on the apothem " + num(a) +
+  auto shown = [](double v) { return format_stream_default(v); };
+  x.comment(2, "Dodecagonal arena, side " + shown(task.arena.side_m) + " m: 12 walls " + shown(t) + " m thick, " +
+                   shown(h) + " m high, " + shown(length) + " m long, inner faces on the apothem " + shown(a) +
                    " m (tasks.md 1). The public scenario files centre 0.66 m walls at 1.231 m, so their inner faces "
                    "lie at 1.226 m.");
   for (int k = 0; k < 12; ++k) {
@@ -220,7 +221,7 @@ Expected<ArgosExport> export_argos(const TaskDefinition& task, const ArgosExport
     e.notes.push_back("No loop function exists for task " + task.id + ": only the paper's SCA, LCN, CFA, SPC and AAC "
                       "have one (demiurge-project/experiments-loop-functions, loop-functions/chocolate).");
     e.notes.push_back("Without one, ARGoS's default loop functions paint the floor white everywhere (the task's patches "
-                      "are listed below, not shown), leave the robots at the poses written here and compute no objective.");
+                      "are listed in the file as comments, not shown), leave the robots at the poses written here and compute no objective.");
   }
 
   XmlOut x;

@@ -173,12 +173,12 @@ void objective_differences(std::string_view id, const TaskDefinition& task, std:
 void light_notes(std::string_view id, std::vector<std::string>& out) {
   // lights are not set by the loop functions but by the scenario file; this export writes the task's
   if (id == "SCA")
-    out.push_back("light: the public scenario KenN7/argos3-AutoMoDe:experiments/chocolate/chocolate_sca_visu.xml "
-                  "has (0, 1.5, 0.4), I = 2; this file has the task's light (the paper's, as in "
+    out.push_back("light: the public scenario experiments/chocolate/chocolate_sca_visu.xml (KenN7/argos3-AutoMoDe, "
+                  "demiurge-project/ARGoS3-NEAT) has (0, 1.5, 0.4), I = 2; this file has the task's light (the paper's, as in "
                   "demiurge-project/ARGoS3-NEAT:misc/config/sca.xml)");
   if (id == "AAC")
-    out.push_back("light: the public scenario KenN7/argos3-AutoMoDe:experiments/chocolate/chocolate_aac_visu.xml "
-                  "has (0, -1.5, 0.4), I = 3, near the white disc, against the paper; this file has the task's light");
+    out.push_back("light: the public scenario experiments/chocolate/chocolate_aac_visu.xml (KenN7/argos3-AutoMoDe, "
+                  "demiurge-project/ARGoS3-NEAT) has (0, -1.5, 0.4), I = 3, near the white disc, against the paper; this file has the task's light");
 }
 
 }  // namespace

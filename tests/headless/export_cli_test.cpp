@@ -78,8 +78,9 @@ TEST(ExportCli, ArgosForAPaperTask) {
   EXPECT_NE(xml.find("fsm-config=\"" + kCanonical + "\""), std::string::npos);
   EXPECT_NE(xml.find("random_seed=\"5\""), std::string::npos);
   EXPECT_NE(xml.find("<e-puck id=\"epuck20\">"), std::string::npos);
-  if (std::system("command -v xmllint >/dev/null 2>&1") == 0)
+  if (std::system("command -v xmllint >/dev/null 2>&1") == 0) {
     EXPECT_EQ(std::system(("xmllint --noout " + out).c_str()), 0) << "not well-formed XML";
+  }
   // the e-pucks stand at the studio's placement for the seed: same seed, same file
   auto again = run_cli("export --to argos --task sca --seed 5 --fsm '" + kCanonical + "'");
   ASSERT_EQ(again.exit_code, 0);
