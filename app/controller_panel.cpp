@@ -100,7 +100,10 @@ bool ControllerPanel::build() {
     startStep(pending_);
     pending_.clear();
   } else {
-    startStep({"-S", dir, "-B", build_dir});
+    // this studio's header unless the environment names another (the project may still override it)
+    QStringList configure{"-S", dir, "-B", build_dir};
+    if (qEnvironmentVariableIsEmpty("AUTOMODE_SDK_DIR")) configure << "-DAUTOMODE_SDK_DIR=" AUTOMODE_SDK_SOURCE_DIR;
+    startStep(configure);
   }
   return true;
 }

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -13,6 +14,7 @@
 #include <memory>
 
 #include "app/arena_panel.h"
+#include "app/controller_panel.h"
 #include "app/design_panel.h"
 #include "app/design_runner.h"
 #include "app/main_window.h"
@@ -92,6 +94,27 @@ class Tour : public QObject {
           return true;
         },
         [this] { return save(&window_, "protocol.png"); },
+        [this] {
+          // the U-Human loop on the example controller, built in a scratch copy
+          raise("Controller");
+          const QString from = "resources/controllers/obstacle-avoidance", to = scratch_.filePath("obstacle-avoidance");
+          QDir().mkpath(to);
+          for (const QString& f : QDir(from).entryList(QDir::Files)) QFile::copy(from + "/" + f, to + "/" + f);
+          window_.loadTask("sca");
+          connect(window_.controllers(), &ControllerPanel::buildFinished, this, [this](bool ok) {
+            built_ = true;
+            built_ok_ = ok;
+          });
+          window_.controllers()->setProject(to);
+          if (!window_.controllers()->build()) built_ = true;
+          return true;
+        },
+        [this] { return built_ && (!built_ok_ || window_.arena()->playback()->tick() >= 300); },
+        [this] {
+          window_.arena()->playback()->pause();
+          QApplication::processEvents();
+          return save(&window_, "controller.png");
+        },
     };
     connect(&timer_, &QTimer::timeout, this, &Tour::tick);
     timer_.start(100);
@@ -128,6 +151,7 @@ class Tour : public QObject {
   std::vector<std::function<bool()>> steps_;
   size_t next_ = 0;
   bool has_best_ = false;
+  bool built_ = false, built_ok_ = false;
   int saved_ = 0;
   bool failed_ = false;
   QTimer timer_;
