@@ -37,6 +37,8 @@ add_subdirectory(simulation)
 add_subdirectory(views)
 add_subdirectory(headless)
 add_subdirectory(app)
+# the reduced Study A's U-Human controllers (plug-ins built against core/sdk, into build/u-human/)
+add_subdirectory(resources/controllers/study-a-reduced)
 
 enable_testing()
 add_subdirectory(tests)
