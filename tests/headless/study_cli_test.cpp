@@ -228,13 +228,16 @@ TEST(StudyCli, TheBundledStudies) {
   const std::string dir = std::string(AUTOMODE_SOURCE_DIR) + "/resources/studies/";
   // the paper's sizes: Study A 4 methods, Study B 3, five tasks, 10 runs, two environments
   for (const auto& [name, rows] : std::vector<std::pair<std::string, int>>{
-           {"study-a", 4 * 5 * 10 * 2}, {"study-b", 3 * 5 * 10 * 2}, {"study-a-reduced", 3 * 5 * 10 * 2}, {"study-b-reduced", 3 * 5 * 10 * 2}}) {
+           {"study-a", 4 * 5 * 10 * 2}, {"study-b", 3 * 5 * 10 * 2}, {"study-a-reduced", 4 * 5 * 10 * 2}, {"study-b-reduced", 3 * 5 * 10 * 2}}) {
     auto s = run_cli("study schedule " + dir + name + ".json");
     ASSERT_EQ(s.exit_code, 0) << name << s.err;
     EXPECT_EQ(lines(s.out), 1 + rows) << name;
   }
   auto a = run_cli("study check " + dir + "study-a.json");
-  EXPECT_NE(a.out.find("U-Human controllers are loaded only once issue 6"), std::string::npos) << a.out;
+  // the experts' controllers are not in the repository: each missing library is named with its place
+  EXPECT_EQ(a.exit_code, 2);
+  EXPECT_NE((a.out + a.err).find("study-a.json: methods[2].controllers.sca: controller " + dir + "controllers/study-a/u-human-sca.so: no such file"),
+            std::string::npos) << a.out << a.err;
   auto b = nlohmann::json::parse(slurp(dir + "study-b.json"));
   EXPECT_EQ(b["reuse"][0]["methods"], nlohmann::json({"Vanilla", "C-Human"}));
   // reduced Study B stands alone; until its C-Human sessions are recorded it names the missing files
