@@ -186,20 +186,22 @@ TEST(StudyCli, BadStudiesAreExitTwoNamingThePlace) {
   EXPECT_FALSE(fs::exists(d + "/out"));
 }
 
-TEST(StudyCli, CheckSaysWhatCannotRunYet) {
+TEST(StudyCli, ABadUHumanLibraryIsNamedAndTheRunRefusedUntouched) {
   const std::string d = fresh("check");
   nlohmann::json j = small_study();
   j["methods"].push_back({{"name", "U-Human"}, {"kind", "u-human"}, {"designer", "x"}, {"controllers", {{"smoke", "libsmoke.so"}}}});
   const std::string file = write_small(d, j);
   auto c = run_cli("study check " + file);
-  EXPECT_EQ(c.exit_code, 0) << c.out;
-  EXPECT_NE(c.out.find("warning: " + file + ": methods[3]: U-Human (u-human): U-Human controllers are loaded only once issue 6"),
-            std::string::npos) << c.out;
-  EXPECT_NE(c.out.find("`automode study run` refuses this study until then"), std::string::npos);
-  EXPECT_NE(c.out.find(file + ": valid"), std::string::npos);
+  EXPECT_EQ(c.exit_code, 2) << c.out;
+  EXPECT_NE((c.out + c.err).find(file + ": methods[3].controllers.smoke: controller " + d + "/libsmoke.so: no such file"),
+            std::string::npos) << c.out << c.err;
+  fs::copy_file(std::string(AUTOMODE_LIB_DIR) + "/libcontroller_wrong_abi.so", d + "/libsmoke.so");
+  auto abi = run_cli("study check " + file);
+  EXPECT_EQ(abi.exit_code, 2);
+  EXPECT_NE((abi.out + abi.err).find("ABI version 99, expected 1"), std::string::npos) << abi.out << abi.err;
   auto r = run_cli("study run " + file + " --out " + d + "/out");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("methods[3]: U-Human (u-human)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("methods[3].controllers.smoke"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d + "/out"));
 }
 
