@@ -12,4 +12,5 @@ target_compile_definitions(automode_app PRIVATE AUTOMODE_SDK_SOURCE_DIR="${PROJE
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
   add_executable(automode-studio main.cpp)
   target_link_libraries(automode-studio PRIVATE automode_app)
+  install(TARGETS automode-studio RUNTIME DESTINATION bin)
 endif()

@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -66,7 +67,27 @@ ControllerPanel::~ControllerPanel() {
   }
 }
 
-void ControllerPanel::setProject(const QString& path) { path_->setText(path); }
+void ControllerPanel::setProject(const QString& path) {
+  // a project's own build/libX.so stands for the project, so that Build & play can rebuild it
+  const QFileInfo info(path);
+  const QDir dir = info.dir();
+  if (info.isFile() && dir.dirName() == "build" && QFileInfo(dir.filePath("../CMakeLists.txt")).isFile()) {
+    path_->setText(QDir::cleanPath(dir.absoluteFilePath("..")));
+    return;
+  }
+  path_->setText(path);
+}
+
+void ControllerPanel::logEvent(QJsonObject event) {
+  // the project's log.jsonl, the file its run.sh appends to: every build and run of the session
+  if (!QFileInfo(project()).isDir()) return;
+  event.insert("time", now());
+  event.insert("source", "studio");
+  QFile file(QDir(project()).filePath("log.jsonl"));
+  if (!file.open(QIODevice::Append)) return;
+  file.write(QJsonDocument(event).toJson(QJsonDocument::Compact) + "\n");
+  file.flush();
+}
 
 QString ControllerPanel::project() const { return path_->text().trimmed(); }
 
@@ -126,10 +147,12 @@ void ControllerPanel::onStepFinished(int exit_code, QProcess::ExitStatus status)
   const double seconds = clock_.elapsed() / 1000.0;
   if (!ok) {
     append(tr("build failed after %1 s (exit %2): see the output below").arg(seconds, 0, 'f', 1).arg(exit_code));
+    logEvent({{"event", "build"}, {"ok", false}, {"seconds", seconds}});
     emit buildFinished(false);
     return;
   }
   append(tr("built %1 in %2 s").arg(QFileInfo(library()).fileName()).arg(seconds, 0, 'f', 1));
+  logEvent({{"event", "build"}, {"ok", true}, {"seconds", seconds}});
   emit buildFinished(true);
   play();
 }
@@ -147,8 +170,12 @@ bool ControllerPanel::play() {
 
 void ControllerPanel::recordRun(quint64 seed, double score) {
   append(tr("run on seed %1 finished: F = %2").arg(seed).arg(score, 0, 'g', 6));
+  logEvent({{"event", "run"}, {"library", library()}, {"seed", static_cast<qint64>(seed)}, {"score", score}});
 }
 
-void ControllerPanel::recordFailure(const QString& message) { append(tr("run stopped: %1").arg(message)); }
+void ControllerPanel::recordFailure(const QString& message) {
+  append(tr("run stopped: %1").arg(message));
+  logEvent({{"event", "run_failed"}, {"library", library()}, {"message", message}});
+}
 
 }  // namespace automode::studio

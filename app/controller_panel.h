@@ -1,8 +1,10 @@
 #pragma once
 /// The U-Human loop in the studio (design-methods.md §10): a controller project made by
 /// `automode controller new`, rebuilt with CMake in the background, reloaded and played in the
-/// arena with the objective value. Every build and every watched run is listed with its time.
+/// arena with the objective value. Every build and every watched run is listed with its time and
+/// appended to the project's log.jsonl (the file its run.sh writes).
 #include <QElapsedTimer>
+#include <QJsonObject>
 #include <QProcess>
 #include <QStringList>
 #include <QWidget>
@@ -20,7 +22,8 @@ class ControllerPanel : public QWidget {
   explicit ControllerPanel(QWidget* parent = nullptr);
   ~ControllerPanel() override;
 
-  /// a project directory (with CMakeLists.txt) or a built library (.so)
+  /// a project directory (with CMakeLists.txt) or a built library (.so); a project's build/libX.so
+  /// selects the project
   void setProject(const QString& path);
   QString project() const;
   /// the library the project builds (build/lib*.so), or the .so itself; empty if none yet
@@ -47,6 +50,7 @@ class ControllerPanel : public QWidget {
   void startStep(const QStringList& arguments);
   void onStepFinished(int exit_code, QProcess::ExitStatus status);
   void append(const QString& line);
+  void logEvent(QJsonObject event);
 
   QLineEdit* path_;
   QPushButton* build_;

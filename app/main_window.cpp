@@ -158,7 +158,12 @@ bool MainWindow::loadDesign(const QString& text, QString* error) {
 bool MainWindow::loadController(const QString& path, QString* error) {
   controllers_->setProject(path);
   findChild<QDockWidget*>(tr("Controller"))->raise();
-  if (!controllers_->library().isEmpty()) return loadDesign(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()) + controllers_->library(), error);
+  if (!controllers_->library().isEmpty()) {
+    if (!loadDesign(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()) + controllers_->library(), error))
+      return false;
+    arena_->playback()->play();  // build, run, show: the library is there, so show it
+    return true;
+  }
   if (controllers_->build()) return true;  // plays once built
   const QString message = controllers_->log().isEmpty() ? tr("%1: nothing to build").arg(path) : controllers_->log().last().section("  ", 1);
   if (error) *error = message;

@@ -12,3 +12,8 @@ target_compile_definitions(automode PRIVATE AUTOMODE_SDK_SOURCE_DIR="${PROJECT_S
 add_executable(automode-controller-host controller_host/controller_host.cpp)
 target_link_libraries(automode-controller-host PRIVATE automode_core ${CMAKE_DL_LIBS})
 add_dependencies(automode automode-controller-host)
+
+# `cmake --install build [--prefix P]`: the CLI, the host beside it, and the SDK header for
+# controller projects (the skeleton's CMakeLists.txt looks in <prefix>/include)
+install(TARGETS automode automode-controller-host RUNTIME DESTINATION bin)
+install(FILES ${PROJECT_SOURCE_DIR}/core/sdk/automode/controller.h DESTINATION include/automode)

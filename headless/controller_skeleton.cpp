@@ -121,15 +121,19 @@ fi
 # the scores, with a copy of the source that produced them
 mkdir -p runs
 stamp="runs/$(date -u +%Y%m%dT%H%M%SZ)-$task"
-"$automode" evaluate --controller build/lib@NAME@.so --task "$task" --runs "$runs" --format json > "$stamp.json.tmp"
+if ! "$automode" evaluate --controller build/lib@NAME@.so --task "$task" --runs "$runs" --format json > "$stamp.json.tmp"; then
+  rm -f "$stamp.json.tmp"
+  printf '{"event":"evaluate","time":"%s","task":"%s","runs":%s,"ok":false}\n' "$(now)" "$task" "$runs" >> log.jsonl
+  exit 1
+fi
 mv "$stamp.json.tmp" "$stamp.json"
 cp @NAME@.cpp "$stamp-@NAME@.cpp"
-printf '{"event":"evaluate","time":"%s","task":"%s","runs":%s,"result":"%s.json"}\n' "$(now)" "$task" "$runs" "$stamp" >> log.jsonl
+printf '{"event":"evaluate","time":"%s","task":"%s","runs":%s,"ok":true,"result":"%s.json"}\n' "$(now)" "$task" "$runs" "$stamp" >> log.jsonl
 echo "@NAME@ on $task, seeds 1..$runs ($stamp.json):"
 grep -E '"(mean|median)"' "$stamp.json"
 
 if [ -z "${NO_SHOW:-}" ] && [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
-  exec "$studio" --task "$task" --controller build/lib@NAME@.so
+  exec "$studio" --task "$task" --controller "$PWD"   # the project: its Build & play rebuilds it
 fi
 )skeleton";
 
@@ -147,7 +151,7 @@ By hand:
 
     cmake -S . -B build && cmake --build build
     @AUTOMODE@ evaluate --controller build/lib@NAME@.so --task @TASK@ --runs 10
-    @STUDIO@ --task @TASK@ --controller build/lib@NAME@.so
+    @STUDIO@ --task @TASK@ --controller .
 
 In the studio the Controller dock rebuilds the library, reloads it and plays it in the arena with
 the objective value. Debuggers are allowed: the library runs in `automode-controller-host`, one

@@ -6,6 +6,7 @@
 #include "core/fsm/fsm_reader.h"
 #include "core/design/run_request.h"
 #include "core/fsm/fsm_writer.h"
+#include "core/protocol/design_file.h"
 #include "core/util/number_format.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
@@ -34,7 +35,9 @@ std::vector<std::string> normalise_arguments(int argc, char** argv) {
 }
 
 void add_design_options(CLI::App* c, DesignInput& in) {
-  c->add_option("--design", in.design_file, "a design.json written by `automode design` (its best design)");
+  c->add_option("--design", in.design_file,
+                "a design.json written by `automode design` (its best design), a C-Human session record (.jsonl, its "
+                "submitted FSM) or a studio .fsm file");
   c->add_option("--fsm", in.fsm, "the FSM string (one argument), canonical or paper dialect");
   c->add_option("--fsm-file", in.fsm_file, "a file holding the FSM string");
   c->add_option("--weights", in.weights, "EvoStick network: 50 weights (one argument)");
@@ -74,6 +77,17 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
     out.design = Design::from_external(c);
     out.text = std::string(kControllerPrefix) + in.controller;
     return out;
+  }
+  if (!in.design_file.empty() && (in.design_file.ends_with(".jsonl") || in.design_file.ends_with(".fsm"))) {
+    // a C-Human session record (its submitted FSM) or a studio .fsm file, read as studies read them
+    auto file = load_design_file(in.design_file);
+    if (!file) throw UsageError(file.error().message);
+    DesignInput text_only;
+    if (file->text.rfind(kWeightsPrefix, 0) == 0) text_only.weights = file->text.substr(kWeightsPrefix.size());
+    else text_only.fsm = file->text;
+    LoadedDesign d = load_design(text_only);
+    d.warnings.insert(d.warnings.end(), file->warnings.begin(), file->warnings.end());
+    return d;
   }
   if (!in.design_file.empty()) {
     const nlohmann::json j = nlohmann::json::parse(read_file(in.design_file), nullptr, false);
@@ -129,7 +143,8 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
 }
 
 std::optional<TaskDefinition> task_of_design_file(const std::string& design_file) {
-  if (design_file.empty()) return std::nullopt;
+  // session records and .fsm files carry no task file: the task is given with --task
+  if (design_file.empty() || design_file.ends_with(".jsonl") || design_file.ends_with(".fsm")) return std::nullopt;
   const nlohmann::json j = nlohmann::json::parse(read_file(design_file), nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("task_file"))
     throw UsageError(design_file + ": expected a design.json with its task_file");

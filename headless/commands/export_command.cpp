@@ -45,6 +45,7 @@ bool looks_like_number(const std::string& text) {
 // turn the last three into the options load_design reads. Returns the name errors should use.
 std::string resolve_design_file(DesignInput& in) {
   const std::string path = in.design_file;
+  if (path.ends_with(".jsonl")) return path;  // a C-Human session record: load_design reads its submitted FSM
   const std::string text = read_file(path);
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (!j.is_discarded() && j.is_object()) {
@@ -78,6 +79,7 @@ LoadedDesign load_export_design(ExportRequest& r, std::string& source) {
            : !r.design.fsm_file.empty()  ? r.design.fsm_file
            : !r.design.weights_file.empty() ? r.design.weights_file
            : !r.design.weights.empty()   ? "--weights"
+           : !r.design.controller.empty() ? "--controller " + r.design.controller
                                          : "--fsm";
   DesignInput in = r.design;
   if (!in.design_file.empty()) {
@@ -129,6 +131,9 @@ int run_export(ExportRequest& r) {
 
   if (d.design.kind == Design::Kind::Network)
     throw UsageError(source + ": an EvoStick design (50 weights) does not run on automode_controller; use --to neat");
+  if (d.design.kind == Design::Kind::External)
+    throw UsageError(source + ": a U-Human controller library is C++ for the studio's host, not an AutoMoDe FSM; "
+                     "only FSM designs are exported to " + r.to);
   if (d.design.kind != Design::Kind::Fsm)
     throw UsageError(source + ": only FSM and EvoStick designs can be exported");
   auto fsm = automode_fsm_string(d.design.fsm);

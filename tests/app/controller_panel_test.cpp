@@ -4,6 +4,8 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -55,6 +57,17 @@ class ControllerPanelTest : public QObject {
     QVERIFY(QFile::exists(lib));
     QCOMPARE(requested.first().first().toString(), "controller:" + lib);
     QVERIFY(panel.log().filter("built libProbe.so").size() == 1);
+    // the build is in the project's log.jsonl, as run.sh writes it
+    QFile log(dir.path() + "/log.jsonl");
+    QVERIFY(log.open(QIODevice::ReadOnly));
+    const QJsonObject event = QJsonDocument::fromJson(log.readLine()).object();
+    QCOMPARE(event.value("event").toString(), QString("build"));
+    QCOMPARE(event.value("ok").toBool(), true);
+    // the project's own library stands for the project, so Build & play can rebuild it
+    ControllerPanel other;
+    other.setProject(lib);
+    QCOMPARE(other.project(), dir.path());
+    QCOMPARE(other.library(), lib);
   }
 
   void aBrokenBuildIsReportedAndNothingIsPlayed() {

@@ -142,5 +142,25 @@ TEST(ExportCli, OutputIsNotWrittenOnError) {
   EXPECT_FALSE(std::ifstream(out).good());
 }
 
+TEST(ExportCli, ACHumanSessionRecordExportsItsSubmittedFsm) {
+  // the bundled record of resources/studies/designs, as `automode evaluate --design` and studies read it
+  const std::string record = std::string(AUTOMODE_SOURCE_DIR) + "/resources/studies/designs/c-human-sca.jsonl";
+  const std::string text = slurp(record);
+  const size_t at = text.rfind("\"fsm\":\"") + 7;
+  const std::string submitted = text.substr(at, text.find('"', at) - at);
+  auto r = run_cli("export --to automode --design " + record);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, submitted + "\n");
+  auto evaluated = run_cli("evaluate --design " + record + " --task sca --runs 1 --format csv");
+  EXPECT_EQ(evaluated.exit_code, 0) << evaluated.err;
+}
+
+TEST(ExportCli, AControllerLibraryIsNotAnFsmAndIsNamed) {
+  const std::string lib = std::string(AUTOMODE_LIB_DIR) + "/libcontroller_still.so";
+  auto r = run_cli("export --to automode --controller " + lib);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--controller " + lib + ": a U-Human controller library is C++"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace automode

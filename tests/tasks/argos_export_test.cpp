@@ -197,7 +197,8 @@ TEST(ArgosExport, OtherTasksHaveNoLoopFunctionAndSaySo) {
     EXPECT_TRUE(any_contains(doc.comments, "white everywhere"));
   }
   // no light in the task: an intensity-0 light for ARGoS's light sensor
-  const auto lights = parse_xml(exported(task("aggregation")).xml).root->child("arena")->all("light");
+  const XmlDocument aggregation = parse_xml(exported(task("aggregation")).xml);  // the elements live in it
+  const auto lights = aggregation.root->child("arena")->all("light");
   ASSERT_EQ(lights.size(), 1u);
   EXPECT_EQ(std::stod(lights[0]->attr("intensity")), 0.0);
   EXPECT_EQ(parse_xml(exported(task("smoke")).xml).root->child("arena")->all("e-puck").size(), 5u);
