@@ -154,9 +154,17 @@ By hand:
     @STUDIO@ --task @TASK@ --controller .
 
 In the studio the Controller dock rebuilds the library, reloads it and plays it in the arena with
-the objective value. Debuggers are allowed: the library runs in `automode-controller-host`, one
-process per run, e.g. `gdb --args automode evaluate …` with `set follow-fork-mode child`, or
-`valgrind --trace-children=yes`.
+the objective value.
+
+Debuggers: every run starts `automode-controller-host`, the process that loads the library. Put gdb
+(or valgrind) in front of it with the environment variable `AUTOMODE_CONTROLLER_HOST`:
+
+    printf '#!/bin/sh\nexec gdb -q -batch -ex run -ex bt --args @HOST@\n' > gdb-host.sh && chmod +x gdb-host.sh
+    AUTOMODE_CONTROLLER_HOST=$PWD/gdb-host.sh @AUTOMODE@ evaluate --controller build/lib@NAME@.so \
+        --task @TASK@ --runs 1 --controller-timeout 600
+
+gdb prints the backtrace of the crashing `step()` (the first, normal exit is the library check).
+For valgrind use `exec valgrind --error-exitcode=1 @HOST@` in the script.
 
 Rules (robot-model.md §10 of the specification): read only the inputs given to `step()`; draw
 random numbers only from its `Random`; return speeds within ±0.16 m/s. A crash, a hang (a tick
@@ -184,6 +192,7 @@ std::map<std::string, std::string> controller_skeleton(const SkeletonSettings& s
     t = replace_all(t, "@TASK@", s.task);
     t = replace_all(t, "@SDK_DIRS@", s.sdk_dirs);
     t = replace_all(t, "@AUTOMODE@", s.automode);
+    t = replace_all(t, "@HOST@", s.host);
     return replace_all(t, "@STUDIO@", s.studio);
   };
   return {{"CMakeLists.txt", fill(kCmake)},

@@ -13,6 +13,7 @@ struct SkeletonSettings {
   std::string sdk_dirs;     ///< CMake list of directories to search for automode/controller.h
   std::string automode;     ///< absolute path of the automode CLI
   std::string studio;       ///< absolute path of automode-studio
+  std::string host;         ///< absolute path of automode-controller-host
 };
 
 /// Empty when `name` is a valid controller name, else what is wrong with it.

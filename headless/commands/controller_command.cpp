@@ -84,6 +84,7 @@ void register_controller(CLI::App& app, Action& action) {
       s.sdk_dirs = sdk_search_dirs();
       s.automode = (own_directory() / "automode").string();
       s.studio = (own_directory() / "automode-studio").string();
+      s.host = controller_host_path();
       const fs::path where = dir->empty() ? fs::path(*name) : fs::path(*dir);
       write_project(where, controller_skeleton(s));
       std::cout << "wrote " << where.string() << "/: " << *name << ".cpp, CMakeLists.txt, run.sh, README.md\n"
