@@ -29,18 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-bool send_all(int fd, const void* data, size_t size) {
-  const auto* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);  // no SIGPIPE when the host has died
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= static_cast<size_t>(n);
-  }
-  return true;
-}
-
 enum class ReadResult { Ok, Closed, Timeout };
 
 ReadResult read_all(int fd, void* data, size_t size, Clock::time_point deadline) {
@@ -169,7 +157,7 @@ Expected<std::vector<unsigned char>> ControllerProcess::call(uint32_t op, const 
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   wire::Header reply;
   ReadResult got = ReadResult::Closed;
-  if (send_all(fd_, &h, sizeof h) && send_all(fd_, payload.data(), payload.size()))
+  if (wire::send_all(fd_, &h, sizeof h) && wire::send_all(fd_, payload.data(), payload.size()))
     got = read_all(fd_, &reply, sizeof reply, deadline);
   if (got == ReadResult::Ok) {
     buffer_.resize(reply.size);

@@ -2,6 +2,9 @@
 /// The messages between a run and its controller host process (automode-controller-host), over one
 /// AF_UNIX stream socket. Both ends are built from this tree on the same machine, so values travel
 /// in native layout. Every message is a header {code, payload bytes} and its payload.
+#include <sys/socket.h>
+
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -26,6 +29,19 @@ struct Header {
   uint32_t code = 0;
   uint32_t size = 0;
 };
+
+/// Writes every byte to the socket; false once the peer is gone (MSG_NOSIGNAL: no SIGPIPE).
+inline bool send_all(int fd, const void* data, size_t size) {
+  const auto* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
 
 /// Appends raw values to a payload.
 class Writer {

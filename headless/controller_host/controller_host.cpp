@@ -33,21 +33,9 @@ bool read_all(void* data, size_t size) {
   return true;
 }
 
-bool send_all(const void* data, size_t size) {
-  const auto* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::send(kFd, p, size, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= static_cast<size_t>(n);
-  }
-  return true;
-}
-
 bool reply(wire::Reply code, const std::vector<unsigned char>& payload) {
   const wire::Header h{static_cast<uint32_t>(code), static_cast<uint32_t>(payload.size())};
-  return send_all(&h, sizeof h) && send_all(payload.data(), payload.size());
+  return wire::send_all(kFd, &h, sizeof h) && wire::send_all(kFd, payload.data(), payload.size());
 }
 
 bool fail(const std::string& message) {
