@@ -8,8 +8,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # bit-identical runs in every build (robot-model.md §12): no contraction into FMA
 add_compile_options(-Wall -Wextra -ffp-contract=off)
-# g++ 12 reports -Wrestrict false positives inside std::string at -O2/-O3 (GCC bug 105329)
-add_compile_options(-Wno-restrict)
+# g++ 12 reports -Wrestrict false positives inside std::string at -O2/-O3 (GCC bug 105329), and
+# -Wstringop-overflow ones inside libstdc++'s string and vector copies, whose inlining changes
+# with precompiled headers
+add_compile_options(-Wno-restrict -Wno-stringop-overflow)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -48,8 +48,10 @@ class Writer {
  public:
   template <class T>
   void put(const T& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(&v);
-    bytes_.insert(bytes_.end(), p, p + sizeof v);
+    // resize + memcpy: g++ 12 reports a false -Wstringop-overflow for vector::insert here
+    const size_t at = bytes_.size();
+    bytes_.resize(at + sizeof v);
+    std::memcpy(bytes_.data() + at, &v, sizeof v);
   }
   void put_string(const std::string& s) {
     put(static_cast<uint32_t>(s.size()));

@@ -22,7 +22,14 @@ if(TARGET headless_tests)
   add_dependencies(headless_tests automode)
 endif()
 
-# GUI tests (QtTest, offscreen): one executable and one ctest named gui_<file stem> per test file
+# GUI tests (QtTest, offscreen): one executable and one ctest named gui_<file stem> per test file.
+# They all compile with the same flags, so they share one precompiled header of Qt's headers.
+add_library(gui_test_pch OBJECT gui_test_pch.cpp)
+target_include_directories(gui_test_pch PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(gui_test_pch PRIVATE automode_app Qt6::Test)
+target_compile_definitions(gui_test_pch PRIVATE AUTOMODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AUTOMODE_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+target_precompile_headers(gui_test_pch PRIVATE <QtTest> <QtWidgets> <QtGui> <string> <vector>)
 function(automode_gui_tests dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   foreach(source ${sources})
@@ -33,14 +40,16 @@ function(automode_gui_tests dir)
     set_target_properties(${name} PROPERTIES AUTOMOC ON)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
     target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
-    target_compile_definitions(${name} PRIVATE AUTOMODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_definitions(${name} PRIVATE AUTOMODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      AUTOMODE_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+    target_precompile_headers(${name} REUSE_FROM gui_test_pch)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS gui
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
   endforeach()
 endfunction()
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
-automode_gui_tests(views automode_views)
+automode_gui_tests(views automode_app)  # automode_app: the same flags as the app tests, for the shared header
 automode_gui_tests(app automode_app)
 
 # U-Human controller libraries built against the SDK header, as a user's project builds them
@@ -65,7 +74,6 @@ if(TARGET simulation_tests)
 endif()
 if(TARGET gui_controller_panel AND TARGET controller_crash)
   add_dependencies(gui_controller_panel controller_crash automode-controller-host)
-  target_compile_definitions(gui_controller_panel PRIVATE AUTOMODE_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
 endif()
 if(TARGET headless_tests AND TARGET controller_crash)
   add_dependencies(headless_tests controller_crash controller_still controller_no_entry controller_wrong_abi automode-controller-host)

@@ -51,7 +51,7 @@ class UHumanNonExpert : public Controller {
   Wheels step(const Inputs& in, Random& random) override {
     const double left = in.proximity(0) + in.proximity(1), right = in.proximity(7) + in.proximity(6);
     const bool blocked = left + right > 0.1;
-    const Ground g = in.ground(1);
+    [[maybe_unused]] const Ground g = in.ground(1);  // LCN does not look at the floor
 #if defined(AUTOMODE_TASK_SCA)
     // the shelter's floor is white: stay there
     if (g == Ground::White) return {0, 0};
