@@ -77,7 +77,8 @@ FsmLayout layout_fsm(const Pfsm& fsm) {
   }
   double min_x = std::numeric_limits<double>::max(), min_y = std::numeric_limits<double>::max();
   for (size_t i = 0; i < fsm.states.size(); ++i) {
-    std::string name = "S" + std::to_string(i);
+    std::string name = "S";  // not "S" + to_string(i), on which g++ 12 reports a false -Warray-bounds
+    name += std::to_string(i);
     Agnode_t* node = agnode(graph, name.data(), 0);
     if (!node) {
       result.error = QString("Graphviz layout has no node %1").arg(QString::fromStdString(name));
