@@ -70,7 +70,7 @@ std::string controller_host_path() {
 }
 
 ControllerProcess::ControllerProcess(const ExternalController& spec, int robots, int fd, int pid)
-    : spec_(spec), robots_(robots), fd_(fd), pid_(pid) {}
+    : spec_(spec), robots_(robots), fd_(fd), pid_(pid), request_(std::make_unique<wire::Writer>()) {}
 
 ControllerProcess::~ControllerProcess() {
   ::close(fd_);  // the host sees end of file, destroys its controllers and exits
@@ -191,7 +191,8 @@ Expected<Status> ControllerProcess::reset(std::span<const std::array<uint64_t, 4
 
 Expected<Status> ControllerProcess::step(int tick, std::span<const ReferenceModel12> rm,
                                          std::span<WheelCommand> commands) {
-  wire::Writer w;
+  wire::Writer& w = *request_;  // reused: the tick loop does not allocate once it has its size
+  w.clear();
   w.put(static_cast<uint32_t>(tick));
   for (const ReferenceModel12& m : rm) {
     for (double v : m.raw_proximity()) w.put(v);

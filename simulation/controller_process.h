@@ -18,6 +18,10 @@
 
 namespace automode {
 
+namespace wire {
+class Writer;
+}
+
 /// What a U-Human design is: a shared library built against automode/controller.h.
 struct ExternalController {
   std::string library;          ///< path of the .so
@@ -60,6 +64,7 @@ class ControllerProcess {
   bool reaped_ = false;
   std::string name_;
   std::vector<unsigned char> buffer_;
+  std::unique_ptr<wire::Writer> request_;  ///< the step message, reused tick after tick
 };
 
 /// Loads the library once in a host and reports what is wrong with it, if anything (the CLI's
