@@ -23,6 +23,11 @@
 
 namespace automode::studio {
 
+namespace {
+// "controller:", the text form of a U-Human design (simulation/design.h)
+QString controllerPrefix() { return QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()); }
+}  // namespace
+
 QStringList state_labels(const Design& design) {
   QStringList labels;
   if (design.kind == Design::Kind::External) return {QObject::tr("controller")};
@@ -105,12 +110,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(arena_, &ArenaPanel::runFailed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("Run stopped: %1").arg(message));
-    if (current_design_.startsWith(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size())))
+    if (current_design_.startsWith(controllerPrefix()))
       controllers_->recordFailure(message);
   });
   connect(arena_, &ArenaPanel::runFinished, this, [this](quint64 seed, double score) {
     statusBar()->showMessage(tr("Run on seed %1 finished: F = %2").arg(seed).arg(score, 0, 'g', 6));
-    if (current_design_.startsWith(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()))) {
+    if (current_design_.startsWith(controllerPrefix())) {
       controllers_->recordRun(seed, score);
       return;  // a U-Human run is not a C-Human session's test
     }
@@ -139,7 +144,7 @@ bool MainWindow::loadDesign(const QString& text, QString* error) {
   QString message;
   const QString trimmed = text.trimmed();
   if (trimmed.startsWith(QString::fromUtf8(kWeightsPrefix.data(), kWeightsPrefix.size())) ||
-      trimmed.startsWith(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()))) {
+      trimmed.startsWith(controllerPrefix())) {
     // a network or a controller library is not editable as a graph: it goes to the arena and the tests only
     auto design = parse_design(text.trimmed().toStdString());
     if (design) {
@@ -159,7 +164,7 @@ bool MainWindow::loadController(const QString& path, QString* error) {
   controllers_->setProject(path);
   findChild<QDockWidget*>(tr("Controller"))->raise();
   if (!controllers_->library().isEmpty()) {
-    if (!loadDesign(QString::fromUtf8(kControllerPrefix.data(), kControllerPrefix.size()) + controllers_->library(), error))
+    if (!loadDesign(controllerPrefix() + controllers_->library(), error))
       return false;
     arena_->playback()->play();  // build, run, show: the library is there, so show it
     return true;
