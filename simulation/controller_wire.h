@@ -43,6 +43,19 @@ inline bool send_all(int fd, const void* data, size_t size) {
   return true;
 }
 
+/// Reads exactly `size` bytes, blocking; false at end of file or on an error.
+inline bool recv_all(int fd, void* data, size_t size) {
+  auto* p = static_cast<char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::recv(fd, p, size, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<size_t>(n);
+  }
+  return true;
+}
+
 /// Appends raw values to a payload.
 class Writer {
  public:

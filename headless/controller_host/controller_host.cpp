@@ -21,18 +21,6 @@ namespace {
 
 constexpr int kFd = wire::kHostFd;
 
-bool read_all(void* data, size_t size) {
-  auto* p = static_cast<char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::recv(kFd, p, size, 0);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= static_cast<size_t>(n);
-  }
-  return true;
-}
-
 bool reply(wire::Reply code, const std::vector<unsigned char>& payload) {
   const wire::Header h{static_cast<uint32_t>(code), static_cast<uint32_t>(payload.size())};
   return wire::send_all(kFd, &h, sizeof h) && wire::send_all(kFd, payload.data(), payload.size());
@@ -155,9 +143,9 @@ int main() {
   std::vector<unsigned char> payload;
   for (;;) {
     wire::Header h;
-    if (!read_all(&h, sizeof h)) break;  // the run is over
+    if (!wire::recv_all(kFd, &h, sizeof h)) break;  // the run is over
     payload.resize(h.size);
-    if (!read_all(payload.data(), payload.size())) break;
+    if (!wire::recv_all(kFd, payload.data(), payload.size())) break;
     wire::Reader r(payload.data(), payload.size());
     bool ok = false;
     switch (static_cast<wire::Op>(h.code)) {
