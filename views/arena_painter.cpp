@@ -192,6 +192,44 @@ void paint_robots(QPainter& p, const ArenaTransform& t, const ArenaSnapshot& s, 
   }
 }
 
+QColor selected_robot_colour() { return QColor(255, 110, 0); }
+
+namespace {
+// radius of a robot's disc as paint_robots draws it, in pixels
+double drawn_radius_px(const ArenaTransform& t) { return std::max(epuck::kRadius * t.scale(), kMinRobotPixels); }
+}  // namespace
+
+void paint_selection_ring(QPainter& p, const ArenaTransform& t, const ArenaSnapshot& s, int robot) {
+  if (robot < 0 || robot >= static_cast<int>(s.robots.size())) return;
+  const Pose& pose = s.robots[static_cast<size_t>(robot)].pose;
+  const QPointF c = t.toPixel({pose.x, pose.y});
+  const double r = drawn_radius_px(t) + 5;
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.setBrush(Qt::NoBrush);
+  p.setPen(QPen(QColor(255, 255, 255, 220), 5));  // a light halo under the ring: visible on dark floors too
+  p.drawEllipse(c, r, r);
+  p.setPen(QPen(selected_robot_colour(), 3));
+  p.drawEllipse(c, r, r);
+  p.restore();
+}
+
+int robot_at(const ArenaTransform& t, const ArenaSnapshot& s, QPointF pixel) {
+  const double reach = drawn_radius_px(t) + 4;  // a little slack: small discs are hard to hit
+  int best = -1;
+  double best_d = reach;
+  for (int i = 0; i < static_cast<int>(s.robots.size()); ++i) {
+    const Pose& pose = s.robots[static_cast<size_t>(i)].pose;
+    const QPointF d = t.toPixel({pose.x, pose.y}) - pixel;
+    const double dist = std::hypot(d.x(), d.y());
+    if (dist <= best_d) {
+      best = i;
+      best_d = dist;
+    }
+  }
+  return best;
+}
+
 void paint_arena(QPainter& p, const ArenaTransform& t, const World* world, const ArenaSnapshot* snapshot,
                  const ArenaOverlays& overlays, std::span<const QPolygonF> trails) {
   if (world) paint_world(p, t, *world, overlays.region);

@@ -36,6 +36,16 @@ void paint_world(QPainter& painter, const ArenaTransform& transform, const World
 void paint_robots(QPainter& painter, const ArenaTransform& transform, const ArenaSnapshot& snapshot,
                   const ArenaOverlays& overlays, std::span<const QPolygonF> trails = {});
 
+/// The colour that marks the selected robot, in the arena and on its state in the PFSM graph.
+QColor selected_robot_colour();
+
+/// A ring round robot `robot` of `snapshot` (nothing if out of range), in pixels so it stays
+/// visible at any zoom.
+void paint_selection_ring(QPainter& painter, const ArenaTransform& transform, const ArenaSnapshot& snapshot, int robot);
+
+/// The robot drawn under `pixel` (the nearest whose disc, as drawn, is within a few pixels), or -1.
+int robot_at(const ArenaTransform& transform, const ArenaSnapshot& snapshot, QPointF pixel);
+
 /// Both layers (either pointer may be null), for offscreen rendering.
 void paint_arena(QPainter& painter, const ArenaTransform& transform, const World* world, const ArenaSnapshot* snapshot,
                  const ArenaOverlays& overlays, std::span<const QPolygonF> trails = {});

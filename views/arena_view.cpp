@@ -1,5 +1,6 @@
 #include "views/arena_view.h"
 
+#include <QApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -16,6 +17,7 @@ ArenaView::ArenaView(QWidget* parent) : QWidget(parent) {
 
 void ArenaView::setWorld(std::shared_ptr<const World> world) {
   world_ = std::move(world);
+  setSelectedRobot(-1);  // another task: index i is not the same robot
   snapshot_.reset();
   trails_.clear();
   trail_tick_ = -1;
@@ -33,7 +35,43 @@ void ArenaView::setSnapshot(const ArenaSnapshot& snapshot) {
     trail_tick_ = snapshot.tick;
   }
   snapshot_ = snapshot;
+  if (follow_) centreOnSelected();
   update();
+}
+
+void ArenaView::setTrails(std::vector<QPolygonF> trails, int tick) {
+  trails_ = std::move(trails);
+  trail_tick_ = trails_.empty() ? -1 : tick;
+  update();
+}
+
+void ArenaView::setSelectedRobot(int robot) {
+  if (robot < 0) robot = -1;
+  if (robot == selected_) return;
+  selected_ = robot;
+  if (follow_) centreOnSelected();
+  update();
+  emit robotSelected(selected_);
+}
+
+int ArenaView::robotAt(QPointF pixel) const { return snapshot_ ? robot_at(transform_, *snapshot_, pixel) : -1; }
+
+void ArenaView::setFollowSelected(bool on) {
+  if (on == follow_) return;
+  follow_ = on;
+  if (follow_) centreOnSelected();
+  update();
+  emit followChanged(on);
+}
+
+void ArenaView::centreOnSelected() {
+  if (!snapshot_ || selected_ < 0 || selected_ >= static_cast<int>(snapshot_->robots.size())) return;
+  syncTransform();
+  const Pose& pose = snapshot_->robots[static_cast<size_t>(selected_)].pose;
+  const QPointF offset = transform_.viewport().center() - transform_.toPixel({pose.x, pose.y});
+  if (offset.manhattanLength() < 1e-9) return;
+  transform_.panBy(offset);
+  emit viewChanged();
 }
 
 void ArenaView::clearTrails() {
@@ -97,6 +135,7 @@ void ArenaView::paintEvent(QPaintEvent*) {
   p.drawPixmap(0, 0, worldLayer());
   if (snapshot_) {
     paint_robots(p, transform_, *snapshot_, overlays_, trails_);
+    paint_selection_ring(p, transform_, *snapshot_, selected_);
     if (caption_) paint_snapshot_caption(p, QRectF(rect()), *snapshot_);
   }
   paint_state_legend(p, legendOrigin(), labels_);
@@ -105,6 +144,7 @@ void ArenaView::paintEvent(QPaintEvent*) {
 void ArenaView::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   syncTransform();
+  if (follow_) centreOnSelected();
 }
 
 void ArenaView::wheelEvent(QWheelEvent* event) {
@@ -119,8 +159,8 @@ void ArenaView::wheelEvent(QWheelEvent* event) {
 
 void ArenaView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton || event->button() == Qt::MiddleButton) {
-    drag_from_ = event->position();
-    setCursor(Qt::ClosedHandCursor);
+    drag_from_ = press_at_ = event->position();
+    dragged_ = false;
     event->accept();
   } else {
     QWidget::mousePressEvent(event);
@@ -129,7 +169,17 @@ void ArenaView::mousePressEvent(QMouseEvent* event) {
 
 void ArenaView::mouseMoveEvent(QMouseEvent* event) {
   if (!drag_from_) return QWidget::mouseMoveEvent(event);
-  transform_.panBy(event->position() - *drag_from_);
+  // a click that wobbles a pixel or two still selects: the pan starts beyond the drag distance
+  if (!dragged_ && (event->position() - press_at_).manhattanLength() < QApplication::startDragDistance())
+    return event->accept();
+  if (!dragged_) {
+    dragged_ = true;
+    setCursor(Qt::ClosedHandCursor);
+    setFollowSelected(false);  // the user takes the view over
+    transform_.panBy(event->position() - press_at_);
+  } else {
+    transform_.panBy(event->position() - *drag_from_);
+  }
   drag_from_ = event->position();
   event->accept();
   update();
@@ -141,6 +191,8 @@ void ArenaView::mouseReleaseEvent(QMouseEvent* event) {
   drag_from_.reset();
   unsetCursor();
   event->accept();
+  if (!dragged_ && event->button() == Qt::LeftButton) setSelectedRobot(robotAt(event->position()));
+  dragged_ = false;
 }
 
 void ArenaView::mouseDoubleClickEvent(QMouseEvent* event) {

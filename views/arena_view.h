@@ -32,6 +32,9 @@ class ArenaView : public QWidget {
   void setSnapshot(const ArenaSnapshot& snapshot);
   const std::optional<ArenaSnapshot>& snapshot() const { return snapshot_; }
   void clearTrails();
+  /// replaces the trails (trails[i] = robot i's positions up to `tick`, e.g. rebuilt from a run's
+  /// history); later snapshots append to them
+  void setTrails(std::vector<QPolygonF> trails, int tick);
   const std::vector<QPolygonF>& trails() const { return trails_; }
 
   void setOverlays(ArenaOverlays overlays);
@@ -49,12 +52,25 @@ class ArenaView : public QWidget {
   /// where the legend's swatch of `row` is painted, in widget pixels
   QRectF legendSwatchRect(int row) const;
 
+  /// the robot ringed as selected (0-based index), -1 for none; emits robotSelected on a change
+  int selectedRobot() const { return selected_; }
+  void setSelectedRobot(int robot);
+  /// the robot drawn under `pixel` in the current snapshot, or -1
+  int robotAt(QPointF pixel) const;
+  /// keep the selected robot at the view's centre, snapshot after snapshot (a drag turns it off)
+  void setFollowSelected(bool on);
+  bool followSelected() const { return follow_; }
+
   QSize sizeHint() const override { return {480, 480}; }
   QSize minimumSizeHint() const override { return {120, 120}; }
 
  signals:
   /// zoom or pan changed (by the user or resetView)
   void viewChanged();
+  /// the selection changed (a click on a robot or on empty floor, or setSelectedRobot); -1 for none
+  void robotSelected(int robot);
+  /// following was turned on or off (off also when the user drags the view)
+  void followChanged(bool on);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -69,6 +85,8 @@ class ArenaView : public QWidget {
   QPointF legendOrigin() const { return {6, 6}; }
   void syncTransform();
   const QPixmap& worldLayer();
+  /// pans so the selected robot sits at the viewport's centre (follow mode)
+  void centreOnSelected();
 
   std::shared_ptr<const World> world_;
   std::optional<ArenaSnapshot> snapshot_;
@@ -88,6 +106,10 @@ class ArenaView : public QWidget {
   bool layer_valid_ = false;
 
   std::optional<QPointF> drag_from_;
+  QPointF press_at_;
+  bool dragged_ = false;  ///< the press moved beyond the drag distance: a pan, not a click
+  int selected_ = -1;
+  bool follow_ = false;
 };
 
 }  // namespace automode::views

@@ -121,6 +121,71 @@ class ArenaViewTest : public QObject {
     QCOMPARE(v.trails()[0].size(), 1);
   }
 
+  void aClickSelectsTheRobotUnderItAndRingsIt() {
+    ArenaView v;
+    v.resize(400, 400);
+    v.setWorld(world_);
+    v.setSnapshot(snapshot_at(1, 0.3));
+    v.grab();
+    QSignalSpy selected(&v, &ArenaView::robotSelected);
+    const QPointF robot1 = v.transform().toPixel({-0.3, -0.5});
+    // the ring: pixels of the selection colour round the disc, only once selected
+    auto ring_pixels = [&] {
+      const QImage img = v.grab().toImage();
+      int n = 0;
+      for (int dy = -20; dy <= 20; ++dy)
+        for (int dx = -20; dx <= 20; ++dx) {
+          const QColor c(img.pixel((robot1 + QPointF(dx, dy)).toPoint()));
+          if (std::abs(c.red() - 255) < 12 && std::abs(c.green() - 110) < 12 && c.blue() < 12) ++n;
+        }
+      return n;
+    };
+    QCOMPARE(ring_pixels(), 0);
+    send_mouse(v, QEvent::MouseButtonPress, robot1 + QPointF(2, 1), Qt::LeftButton, Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, robot1 + QPointF(2, 1), Qt::LeftButton, Qt::NoButton);
+    QCOMPARE(v.selectedRobot(), 1);
+    QCOMPARE(selected.count(), 1);
+    QCOMPARE(selected[0][0].toInt(), 1);
+    QVERIFY(ring_pixels() > 20);
+    // a drag that starts on a robot pans and keeps the selection
+    const QPointF robot0 = v.transform().toPixel({0.3, 0.5});
+    send_mouse(v, QEvent::MouseButtonPress, robot0, Qt::LeftButton, Qt::LeftButton);
+    send_mouse(v, QEvent::MouseMove, robot0 + QPointF(40, 0), Qt::NoButton, Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, robot0 + QPointF(40, 0), Qt::LeftButton, Qt::NoButton);
+    QCOMPARE(v.selectedRobot(), 1);
+    // a click on empty floor clears it
+    send_mouse(v, QEvent::MouseButtonPress, {200, 380}, Qt::LeftButton, Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, {200, 380}, Qt::LeftButton, Qt::NoButton);
+    QCOMPARE(v.selectedRobot(), -1);
+    QCOMPARE(selected.count(), 2);
+  }
+
+  void followKeepsTheSelectedRobotCentredUntilTheUserDrags() {
+    ArenaView v;
+    v.resize(400, 300);
+    v.setWorld(world_);
+    v.setSnapshot(snapshot_at(1, 0.3));
+    v.grab();
+    v.setSelectedRobot(0);
+    QSignalSpy follow(&v, &ArenaView::followChanged);
+    v.setFollowSelected(true);
+    const QPointF centre = v.transform().viewport().center();
+    auto offset = [&](double x, double y) { return (v.transform().toPixel({x, y}) - centre).manhattanLength(); };
+    QVERIFY(offset(0.3, 0.5) < 1e-6);
+    v.setSnapshot(snapshot_at(2, 0.6));
+    QVERIFY(offset(0.6, 0.5) < 1e-6);
+    send_mouse(v, QEvent::MouseButtonPress, {100, 100}, Qt::LeftButton, Qt::LeftButton);
+    send_mouse(v, QEvent::MouseMove, {150, 100}, Qt::NoButton, Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, {150, 100}, Qt::LeftButton, Qt::NoButton);
+    QVERIFY(!v.followSelected());
+    QCOMPARE(follow.count(), 2);
+    QCOMPARE(follow[1][0].toBool(), false);
+    const QPointF pan = v.transform().pan();
+    v.setSnapshot(snapshot_at(3, -0.4));
+    QCOMPARE(v.transform().pan(), pan);  // no longer followed
+    QVERIFY(offset(-0.4, 0.5) > 20);
+  }
+
   void overlaysRoundTrip() {
     ArenaView v;
     QCOMPARE(v.overlays(), ArenaOverlays{});
