@@ -37,12 +37,13 @@ void paint_box(QPainter& p, const PlotFrame& f, const BoxSeries& s, double centr
   const double l = centre - half_w, r = centre + half_w;
   double median_half = half_w;
   if (notches) {
-    // R's bxp notch polygon, notch.frac 0.5; a notch may reach beyond a hinge
+    // R's bxp notch polygon, notch.frac 0.5; a notch may reach beyond a hinge, never beyond a whisker
+    const DrawnNotch n = drawn_notch(b);
     median_half = half_w / 2;
-    const QPolygonF poly{QPointF(l, y(b.lower_hinge)), QPointF(r, y(b.lower_hinge)),     QPointF(r, y(b.notch_low)),
-                         QPointF(centre + median_half, y(b.median)),                        QPointF(r, y(b.notch_high)),
-                         QPointF(r, y(b.upper_hinge)), QPointF(l, y(b.upper_hinge)),     QPointF(l, y(b.notch_high)),
-                         QPointF(centre - median_half, y(b.median)),                        QPointF(l, y(b.notch_low))};
+    const QPolygonF poly{QPointF(l, y(b.lower_hinge)), QPointF(r, y(b.lower_hinge)),     QPointF(r, y(n.low)),
+                         QPointF(centre + median_half, y(b.median)),                        QPointF(r, y(n.high)),
+                         QPointF(r, y(b.upper_hinge)), QPointF(l, y(b.upper_hinge)),     QPointF(l, y(n.high)),
+                         QPointF(centre - median_half, y(b.median)),                        QPointF(l, y(n.low))};
     p.drawPolygon(poly);
   } else {
     p.drawRect(QRectF(QPointF(l, y(b.upper_hinge)), QPointF(r, y(b.lower_hinge))));
@@ -53,6 +54,40 @@ void paint_box(QPainter& p, const PlotFrame& f, const BoxSeries& s, double centr
   p.setBrush(Qt::NoBrush);
   for (double o : b.outliers)
     if (std::isfinite(o)) p.drawEllipse(QPointF(centre, y(o)), 3, 3);
+}
+
+// the raw scores over the box, spread across its width by a fixed low-discrepancy sequence so the
+// same data always give the same picture
+void paint_points(QPainter& p, const PlotFrame& f, const BoxSeries& s, double centre, double half_w) {
+  if (s.points.empty()) return;
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(20, 20, 20, 150));
+  const double r = std::clamp(half_w / 12, 1.6, 2.6);
+  for (size_t k = 0; k < s.points.size(); ++k) {
+    const double v = s.points[k];
+    if (!std::isfinite(v)) continue;
+    const double u = std::fmod(0.5 + 0.6180339887498949 * static_cast<double>(k), 1.0) - 0.5;  // in [-0.5, 0.5)
+    p.drawEllipse(QPointF(centre + u * 1.3 * half_w, f.yToPixel(std::clamp(v, f.y().lo, f.y().hi))), r, r);
+  }
+}
+
+// the notes under the plot: which boxes' notches were clipped or reach beyond their hinges
+QStringList notch_notes(const std::vector<BoxSeries>& series) {
+  QStringList clipped, beyond;
+  for (const BoxSeries& s : series) {
+    if (s.stats.n == 0) continue;
+    const DrawnNotch n = drawn_notch(s.stats);
+    QStringList& list = n.clipped ? clipped : beyond;
+    if ((n.clipped || n.beyond_hinges) && !list.contains(s.label)) list << s.label;
+  }
+  QStringList notes;
+  if (!clipped.isEmpty())
+    notes << QObject::tr("notch cut at the whiskers (n too small): %1")
+                 .arg(clipped.join(QStringLiteral(", ")));
+  if (!beyond.isEmpty())
+    notes << QObject::tr("notch beyond the hinges, as R draws it: %1")
+                 .arg(beyond.join(QStringLiteral(", ")));
+  return notes;
 }
 
 void paint_failures(QPainter& p, const PlotFrame& f, const BoxSeries& s, double centre, double half_w) {
@@ -78,13 +113,25 @@ BoxSeries box_series(QString label, std::vector<double> values, BoxWidth width, 
   return s;
 }
 
-void paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries>& series, const BoxplotOptions& o) {
+DrawnNotch drawn_notch(const BoxStats& b) {
+  DrawnNotch n{b.notch_low, b.notch_high};
+  if (!(b.n > 0)) return n;
+  if (n.low < b.lower_whisker) n.low = b.lower_whisker, n.clipped = true;
+  if (n.high > b.upper_whisker) n.high = b.upper_whisker, n.clipped = true;
+  n.beyond_hinges = n.low < b.lower_hinge || n.high > b.upper_hinge;
+  return n;
+}
+
+BoxplotLayout paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries>& series, const BoxplotOptions& o) {
+  // the axis spans what is drawn as data: whiskers, outliers and points; a notch is clipped to
+  // the whiskers, so it never widens the axis
   double lo = INFINITY, hi = -INFINITY;
   for (const BoxSeries& s : series) {
-    if (!finite_stats(s.stats)) continue;
-    std::vector<double> shown = s.stats.outliers;
-    shown.insert(shown.end(), {s.stats.lower_whisker, s.stats.upper_whisker});
-    if (o.notches) shown.insert(shown.end(), {s.stats.notch_low, s.stats.notch_high});
+    std::vector<double> shown = s.points;
+    if (finite_stats(s.stats)) {
+      shown.insert(shown.end(), s.stats.outliers.begin(), s.stats.outliers.end());
+      shown.insert(shown.end(), {s.stats.lower_whisker, s.stats.upper_whisker});
+    }
     for (double v : shown)
       if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   }
@@ -94,9 +141,14 @@ void paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries
   if (o.y_min) lo = *o.y_min;
   if (o.y_max) hi = *o.y_max;
   AxisTicks ticks = nice_ticks(lo, hi, 5);
+  const QStringList notes = o.notches ? notch_notes(series) : QStringList();
+  const QString y_label = o.lower_is_better && !o.y_label.isEmpty()
+                              ? o.y_label + QObject::tr(" (lower is better)")
+                              : o.y_label;
   p.save();
   p.setRenderHint(QPainter::Antialiasing, true);
-  const PlotFrame frame(p, area, ticks, o.title, o.y_label, 1, failures ? 16 : 0);  // a strip for the X marks
+  // a strip for the X marks; one text row for the group labels and one per note
+  const PlotFrame frame(p, area, ticks, o.title, y_label, 1 + static_cast<int>(notes.size()), failures ? 16 : 0);
   frame.paint(p);
   const QRectF plot = frame.plot();
 
@@ -121,6 +173,7 @@ void paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries
     for (size_t i = a; i < b; ++i) {
       const double w = units(series[i]) * px;
       paint_box(p, frame, series[i], x + w / 2, w / 2 * 0.9, o.notches);
+      paint_points(p, frame, series[i], x + w / 2, w / 2 * 0.9);
       paint_failures(p, frame, series[i], x + w / 2, w / 2 * 0.9);
       any_failures = any_failures || series[i].failures > 0;
       x += w + (i + 1 < b ? kGapInGroup * px : 0);
@@ -134,6 +187,11 @@ void paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries
   p.setPen(QColor(40, 40, 40));
   for (const auto& [rect, text] : labels)
     p.drawText(rect, Qt::AlignHCenter | Qt::AlignTop, fm.elidedText(text, Qt::ElideRight, rect.width()));
+  p.setPen(QColor(110, 110, 110));
+  for (qsizetype k = 0; k < notes.size(); ++k) {
+    const QRectF row(area.left() + 4, plot.bottom() + 4 + fm.height() * static_cast<double>(k + 1), area.width() - 8, fm.height());
+    p.drawText(row, Qt::AlignLeft | Qt::AlignTop, fm.elidedText(notes[k], Qt::ElideRight, row.width()));
+  }
   if (any_failures) {
     int count = 0;
     for (const BoxSeries& s : series) count += std::max(s.failures, 0);
@@ -142,6 +200,7 @@ void paint_boxplots(QPainter& p, const QRectF& area, const std::vector<BoxSeries
                QStringLiteral("X major failure (%1)").arg(count));
   }
   p.restore();
+  return {frame, notes, y_label};
 }
 
 ScoreBoxplot::ScoreBoxplot(QWidget* parent) : QWidget(parent) {}
@@ -170,7 +229,8 @@ void ScoreBoxplot::setOptions(BoxplotOptions options) {
 
 void ScoreBoxplot::paintEvent(QPaintEvent*) {
   QPainter p(this);
-  paint_boxplots(p, QRectF(rect()), series_, options_);
+  notes_ = paint_boxplots(p, QRectF(rect()), series_, options_).notes;
+  setToolTip(notes_.join(QStringLiteral("\n")));
 }
 
 }  // namespace automode::views

@@ -1,6 +1,7 @@
 #include "views/study_boxplots.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace automode::views {
 
@@ -20,6 +21,13 @@ std::vector<std::string> task_environments(const StudyAnalysis& a, const std::st
 }
 
 }  // namespace
+
+bool task_minimised(const StudyAnalysis& a, const std::string& task) {
+  // runs.csv carries no direction; a run's cost is −F for a maximised task and F for a minimised one
+  for (const StudyRun& r : a.runs)
+    if (r.task == task && !r.major_failure && std::isfinite(r.score) && r.score != 0) return r.cost == r.score;
+  return false;
+}
 
 QColor method_colour(size_t j) {
   static const QColor palette[] = {QColor(0, 114, 178),  QColor(213, 94, 0),  QColor(0, 158, 115), QColor(204, 121, 167),
@@ -60,11 +68,12 @@ QSize task_boxplot_size(const StudyAnalysis& a, const std::string& task) {
   return {std::clamp(120 + 70 * boxes, 420, 1600), 400};
 }
 
-void paint_task_boxplots(QPainter& painter, const QRectF& area, const StudyAnalysis& a, const std::string& task) {
+BoxplotLayout paint_task_boxplots(QPainter& painter, const QRectF& area, const StudyAnalysis& a, const std::string& task) {
   BoxplotOptions o;
   o.title = QString::fromStdString(task) + QStringLiteral(" \u2014 ") + task_box_legend(a, task);
   o.y_label = QStringLiteral("F");
-  paint_boxplots(painter, area, task_box_series(a, task), o);
+  o.lower_is_better = task_minimised(a, task);
+  return paint_boxplots(painter, area, task_box_series(a, task), o);
 }
 
 }  // namespace automode::views

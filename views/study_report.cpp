@@ -64,6 +64,14 @@ std::string read_all(const QString& path) {
   return f.readAll().toStdString();
 }
 
+// R's notch; where the plot cuts it at the whiskers, what it draws
+std::string notch_cell(const BoxStats& b) {
+  std::string cell = shown(b.notch_low, 4) + " &ndash; " + shown(b.notch_high, 4);
+  const DrawnNotch n = drawn_notch(b);
+  if (n.clipped) cell += " (drawn " + shown(n.low, 4) + " &ndash; " + shown(n.high, 4) + ", cut at the whiskers)";
+  return cell;
+}
+
 std::string expected_rank_file(const RankAnalysis& r) {
   return "expected-ranks-" + report_file_part(r.environment) + (r.within_task ? "-within-task" : "") + ".svg";
 }
@@ -165,7 +173,8 @@ std::string study_report_html(const StudyAnalysis& a, const StudyInfo& info, con
 
   h += "<h2>Per task</h2>\n<p class=\"note\">Notched boxes with R's boxplot.stats conventions on the task's own F; "
        "wide boxes: pseudo-reality or tracking logs, narrow boxes: simulation. Major failures are left out of the "
-       "boxes and drawn as X marks.</p>\n";
+       "boxes and drawn as X marks. The table gives R's notches (median &plusmn; 1.58&middot;IQR/&radic;n); a notch that "
+       "reaches beyond the whiskers (too few runs) is drawn cut at them, and the plot and the table say so.</p>\n";
   for (const std::string& task : a.tasks) {
     h += "<h3>" + html_escape(task) + "</h3>\n" + figure(svgs, boxplot_file(task), counter);
     h += "<table><tr><th>method</th><th>environment</th><th>n</th><th>median</th><th>mean</th><th>lower hinge</th>"
@@ -176,7 +185,7 @@ std::string study_report_html(const StudyAnalysis& a, const StudyInfo& info, con
           h += "<tr><td>" + html_escape(m) + "</td><td>" + html_escape(env) + "</td><td>" + std::to_string(s->stats.n) +
                "</td><td>" + shown(s->stats.median, 6) + "</td><td>" + shown(s->mean, 6) + "</td><td>" +
                shown(s->stats.lower_hinge, 6) + "</td><td>" + shown(s->stats.upper_hinge, 6) + "</td><td>" +
-               shown(s->stats.notch_low, 4) + " &ndash; " + shown(s->stats.notch_high, 4) + "</td><td>" +
+               notch_cell(s->stats) + "</td><td>" +
                std::to_string(s->failures) + "</td></tr>\n";
     h += "</table>\n";
   }

@@ -107,6 +107,83 @@ class BoxplotTest : public QObject {
     QVERIFY(blue_cols < red_cols / 2 + 4);  // narrow: half the width of one wide box, two wide boxes
   }
 
+  // issue 11 B8: three runs of a score that cannot be below 0 gave a notch down to about −450 and an
+  // axis to −500; the notch is cut at the whiskers, the axis stays on the data, and a note says so
+  void aNotchBeyondTheDataIsCutAtTheWhiskersAndNamedUnderThePlot() {
+    const BoxSeries s = box_series("few", {0, 5, 1000}, BoxWidth::Wide, Qt::red);
+    QVERIFY(s.stats.notch_low < -400);  // R's notch, kept in the statistics
+    const DrawnNotch n = drawn_notch(s.stats);
+    QVERIFY(n.clipped);
+    QCOMPARE(n.low, 0.0);
+    QCOMPARE(n.high, s.stats.notch_high);  // the upper end lies within the data
+
+    QImage img(400, 300, QImage::Format_ARGB32);
+    img.fill(Qt::black);
+    BoxplotLayout layout = [&] {
+      QPainter p(&img);
+      return paint_boxplots(p, QRectF(0, 0, 400, 300), {s});
+    }();
+    QVERIFY2(layout.frame.y().lo >= 0, qPrintable(QString::number(layout.frame.y().lo)));
+    QCOMPARE(layout.notes.size(), qsizetype(1));
+    QVERIFY(layout.notes[0].contains("cut at the whiskers") && layout.notes[0].contains("few"));
+    // no fill below the lowest score
+    const int zero_row = static_cast<int>(std::ceil(layout.frame.yToPixel(0)));
+    int fill_rows = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        const QColor c(img.pixel(x, y));
+        if (c.red() > 200 && c.green() < 200 && c.green() > 60 && c.blue() < 200 && std::abs(c.green() - c.blue()) < 20) {
+          QVERIFY2(y <= zero_row + 1, qPrintable(QString("fill at row %1, the score 0 is at row %2").arg(y).arg(zero_row)));
+          ++fill_rows;
+        }
+      }
+    QVERIFY(fill_rows > 0);
+  }
+
+  void enoughRunsDrawRsNotchWithoutANote() {
+    std::vector<double> v;
+    for (int k = 0; k < 30; ++k) v.push_back(10 + (k * 7) % 13);
+    const BoxSeries s = box_series("many", v);
+    const DrawnNotch n = drawn_notch(s.stats);
+    QVERIFY(!n.clipped && !n.beyond_hinges);
+    QCOMPARE(n.low, s.stats.notch_low);
+    QCOMPARE(n.high, s.stats.notch_high);
+    QImage img(300, 200, QImage::Format_ARGB32);
+    QPainter p(&img);
+    QVERIFY(paint_boxplots(p, QRectF(0, 0, 300, 200), {s}).notes.isEmpty());
+  }
+
+  void aMinimisedTaskSaysLowerIsBetterOnTheAxis() {
+    QImage img(300, 200, QImage::Format_ARGB32);
+    QPainter p(&img);
+    BoxplotOptions o;
+    QCOMPARE(paint_boxplots(p, QRectF(0, 0, 300, 200), {box_series("d", {1, 2, 3})}, o).y_label, QString("F"));
+    o.lower_is_better = true;
+    QVERIFY(paint_boxplots(p, QRectF(0, 0, 300, 200), {box_series("d", {1, 2, 3})}, o).y_label.contains("lower is better"));
+  }
+
+  void pointsAreDrawnOverTheBox() {
+    BoxSeries s = box_series("d", {1, 2, 3, 4, 5, 6});
+    s.points = {1, 2, 3, 4, 5, 6};
+    ScoreBoxplot w;
+    w.resize(260, 200);
+    BoxplotOptions o;
+    o.lower_is_better = true;
+    w.setOptions(o);
+    w.setSeries({s});
+    const QImage with_points = w.grab().toImage();
+    s.points.clear();
+    w.setSeries({s});
+    const QImage without = w.grab().toImage();
+    int dark_with = 0, dark_without = 0;
+    for (int y = 0; y < with_points.height(); ++y)
+      for (int x = 0; x < with_points.width(); ++x) {
+        dark_with += qGray(with_points.pixel(x, y)) < 90;
+        dark_without += qGray(without.pixel(x, y)) < 90;
+      }
+    QVERIFY2(dark_with > dark_without + 20, qPrintable(QString("%1 vs %2").arg(dark_with).arg(dark_without)));
+  }
+
   void widgetShowsTheScores() {
     ScoreBoxplot w;
     w.resize(260, 200);

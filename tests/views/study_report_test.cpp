@@ -163,6 +163,27 @@ class StudyReportTest : public QObject {
     QVERIFY(red > 20);
   }
 
+  // issue 11 B8: with three runs a notch reaches beyond the data; the report's boxes cut it at the
+  // whiskers as the Test dock does, the axis does not follow it, and the plot and the table say so
+  void studyBoxesCutANotchBeyondTheDataAndSaySo() {
+    const StudyAnalysis a = fixture();
+    const BoxSummary* b = a.box("pseudo-reality", "t1", "B");  // 3, 4.5, 2: R's notch 1.86 – 4.14
+    QVERIFY(b && b->stats.notch_low < b->stats.lower_whisker);
+    QImage img(task_boxplot_size(a, "t1"), QImage::Format_ARGB32);
+    BoxplotLayout layout = [&] {
+      QPainter painter(&img);
+      return paint_task_boxplots(painter, QRectF(img.rect()), a, "t1");
+    }();
+    QVERIFY2(layout.frame.y().lo > b->stats.notch_low, qPrintable(QString::number(layout.frame.y().lo)));
+    // B's notch is cut; A's (4, 5, 6: 4.09 – 5.91) passes its hinges but stays within the data
+    QCOMPARE(layout.notes.size(), qsizetype(2));
+    QVERIFY2(layout.notes[0].contains("cut at the whiskers") && layout.notes[0].contains("B"), qPrintable(layout.notes[0]));
+    QVERIFY2(layout.notes[1].contains("beyond the hinges") && layout.notes[1].contains("A"), qPrintable(layout.notes[1]));
+    QVERIFY(!layout.y_label.contains("lower is better"));  // the fixture's costs are −F: maximised
+    const std::string html = study_report_html(a, {}, {}, "");
+    QVERIFY(html.find("(drawn 2 &ndash; 4.14, cut at the whiskers)") != std::string::npos);
+  }
+
   void reportDirectory() {
     QTemporaryDir tmp;
     QVERIFY(tmp.isValid());
