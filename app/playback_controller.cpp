@@ -1,6 +1,8 @@
 #include "app/playback_controller.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 namespace automode::studio {
@@ -62,7 +64,11 @@ bool PlaybackController::load(std::shared_ptr<const World> world, std::shared_pt
     snapshot_fresh_ = true;
     recordFrame(latest_.objective);
   }
+  replay_.reset(world_->task.objective.definition.get(), static_cast<int>(sim_->poses().size()), total_ticks_);
+  replayed_.assign(static_cast<size_t>(total_ticks_) + 1, ObjectiveResult{});
+  replayed_known_.assign(static_cast<size_t>(total_ticks_) + 1, false);
   startThread();
+  emit runLoaded();
   return true;
 }
 
@@ -76,8 +82,12 @@ void PlaybackController::play() {
     std::lock_guard lock(step_mutex_);
     play_started_ = Clock::now();
   }
-  playing_ = true;
-  ++pacing_epoch_;
+  {
+    // under the mutex: the run thread checks playing_ under it before it waits, so the wake-up is never lost
+    std::lock_guard lock(mutex_);
+    playing_ = true;
+    ++pacing_epoch_;
+  }
   wake_.notify_all();
   emit playingChanged(true);
 }
@@ -222,22 +232,65 @@ std::vector<double> PlaybackController::objectiveHistory() const {
   return history_.objective;
 }
 
-bool PlaybackController::historySnapshot(int tick, views::ArenaSnapshot& out) const {
-  std::lock_guard lock(mutex_);
-  if (tick < 0 || tick >= history_.frames()) return false;
-  const int n = history_.robots;
-  out = views::ArenaSnapshot{};
-  out.tick = tick;
-  out.total_ticks = total_ticks_;
-  out.time_s = tick * tick_s_;
-  out.objective = history_.objective[tick];
-  out.seed = seed_;
-  out.robots.resize(n);
-  for (int i = 0; i < n; ++i) {
-    out.robots[i].pose = history_.poses[static_cast<size_t>(tick) * n + i];
-    out.robots[i].state = history_.states[static_cast<size_t>(tick) * n + i];
+bool PlaybackController::historySnapshot(int tick, views::ArenaSnapshot& out) {
+  {
+    std::lock_guard lock(mutex_);
+    if (tick < 0 || tick >= history_.frames()) return false;
+    const int n = history_.robots;
+    out = views::ArenaSnapshot{};
+    out.tick = tick;
+    out.total_ticks = total_ticks_;
+    out.time_s = tick * tick_s_;
+    out.seed = seed_;
+    out.robots.resize(n);
+    for (int i = 0; i < n; ++i) {
+      out.robots[i].pose = history_.poses[static_cast<size_t>(tick) * n + i];
+      out.robots[i].state = history_.states[static_cast<size_t>(tick) * n + i];
+    }
   }
+  ObjectiveResult f = objectiveAt(tick);
+  out.objective = f.value;
+  out.objective_flags = std::move(f.flags);
   return true;
+}
+
+std::vector<Pose> PlaybackController::historyPoses(int first, int last) const {
+  std::lock_guard lock(mutex_);
+  first = std::max(first, 0);
+  last = std::min(last, history_.frames() - 1);
+  if (last < first) return {};
+  const size_t n = static_cast<size_t>(history_.robots);
+  return {history_.poses.begin() + static_cast<std::ptrdiff_t>(first * n),
+          history_.poses.begin() + static_cast<std::ptrdiff_t>((last + 1) * n)};
+}
+
+std::vector<int> PlaybackController::historyStates(int first, int last) const {
+  std::lock_guard lock(mutex_);
+  first = std::max(first, 0);
+  last = std::min(last, history_.frames() - 1);
+  if (last < first) return {};
+  const size_t n = static_cast<size_t>(history_.robots);
+  return {history_.states.begin() + static_cast<std::ptrdiff_t>(first * n),
+          history_.states.begin() + static_cast<std::ptrdiff_t>((last + 1) * n)};
+}
+
+ObjectiveResult PlaybackController::objectiveAt(int tick) {
+  const auto unknown = ObjectiveResult{std::numeric_limits<double>::quiet_NaN(), {}};
+  if (tick < 0 || static_cast<size_t>(tick) >= replayed_known_.size()) return unknown;
+  if (replayed_known_[tick]) return replayed_[tick];
+  {
+    std::lock_guard lock(mutex_);
+    if (tick >= history_.frames()) return unknown;
+    // a shown tick's F came with its snapshot (its flags are not kept)
+    if (!std::isnan(history_.objective[tick])) return {history_.objective[tick], {}};
+  }
+  if (!replay_.ready()) return unknown;
+  if (replay_.observed() > tick) replay_.restart();  // a measure only goes forwards
+  const std::vector<Pose> poses = historyPoses(replay_.observed() + 1, tick);
+  replay_.observe(poses);
+  replayed_[tick] = replay_.current();
+  replayed_known_[tick] = true;
+  return replayed_[tick];
 }
 
 }  // namespace automode::studio

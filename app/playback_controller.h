@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/objective_replay.h"
 #include "simulation/design.h"
 #include "simulation/simulation.h"
 #include "simulation/world.h"
@@ -69,11 +70,20 @@ class PlaybackController : public QObject {
 
   /// Latest full snapshot, and asks the run thread for a fresh one. Returns false if nothing new.
   bool takeSnapshot(views::ArenaSnapshot& out);
-  /// Snapshot rebuilt from the history at `tick` (poses, states, F or NaN; no sensor overlays).
-  bool historySnapshot(int tick, views::ArenaSnapshot& out) const;
+  /// Snapshot rebuilt from the history at `tick` (poses, states and F; no sensor overlays).
+  /// GUI thread: F comes from objectiveAt().
+  bool historySnapshot(int tick, views::ArenaSnapshot& out);
   int historyFrames() const;
   /// F at every tick simulated so far; NaN where no snapshot was taken
   std::vector<double> objectiveHistory() const;
+  /// F at a simulated `tick` (NaN beyond): the value shown live if that tick was shown, else
+  /// replayed from the recorded poses into a fresh measure and kept. GUI thread only: about 1 ms
+  /// for a coverage task's tick, plus a cheap observe() per tick not yet replayed.
+  ObjectiveResult objectiveAt(int tick);
+  /// every robot's poses at ticks first..last (clamped to what was simulated), tick-major
+  std::vector<Pose> historyPoses(int first, int last) const;
+  /// every robot's PFSM state at ticks first..last (clamped likewise), tick-major (the live link's transitions)
+  std::vector<int> historyStates(int first, int last) const;
 
  signals:
   /// emitted (queued to the GUI thread) when the run reaches its last tick
@@ -81,6 +91,8 @@ class PlaybackController : public QObject {
   /// emitted (queued) when the design failed during the run: the run stops, the studio goes on
   void runFailed(const QString& message);
   void playingChanged(bool playing);
+  /// load() (or reset()) placed a new run at tick 0: views showing the old one start again
+  void runLoaded();
 
  private:
   void stopThread();
@@ -118,6 +130,10 @@ class PlaybackController : public QObject {
   std::atomic<int> pacing_epoch_{0};  ///< bumped when speed or play state changes: restart pacing
   views::ArenaSnapshot latest_;
   PlaybackHistory history_;
+  // GUI thread only: F replayed at ticks that were not shown (objectiveAt)
+  ObjectiveReplay replay_;
+  std::vector<ObjectiveResult> replayed_;
+  std::vector<bool> replayed_known_;
 };
 
 }  // namespace automode::studio

@@ -46,19 +46,29 @@ void paint_series_plot(QPainter& p, const QRectF& area, std::span<const QPointF>
 
   QPolygonF line;
   line.reserve(static_cast<qsizetype>(points.size()));
-  for (const QPointF& q : points)
-    if (std::isfinite(q.x()) && std::isfinite(q.y())) line << QPointF(px(q.x()), frame.yToPixel(q.y()));
+  int marked = -1;  // index into `points` of the point marked with its value
+  for (size_t i = 0; i < points.size(); ++i) {
+    const QPointF& q = points[i];
+    if (!std::isfinite(q.x()) || !std::isfinite(q.y())) continue;
+    line << QPointF(px(q.x()), frame.yToPixel(q.y()));
+    if (!o.cursor_s || q.x() <= *o.cursor_s + 1e-9) marked = static_cast<int>(i);
+  }
   p.setClipRect(plot.adjusted(-1, -1, 1, 1));
+  if (o.cursor_s && std::isfinite(*o.cursor_s)) {
+    const double x = px(*o.cursor_s);
+    p.setPen(QPen(QColor(200, 60, 40), 1.2, Qt::DashLine));
+    p.drawLine(QPointF(x, plot.top()), QPointF(x, plot.bottom()));
+  }
   p.setPen(QPen(o.colour, 1.8));
   p.drawPolyline(line);
-  if (!line.isEmpty()) {
-    const QPointF last = line.back();
+  if (marked >= 0) {
+    const QPointF mark(px(points[marked].x()), frame.yToPixel(points[marked].y()));
     p.setBrush(o.colour);
-    p.drawEllipse(last, 3, 3);
-    const QString value = QString::number(points.back().y(), 'g', 6);
+    p.drawEllipse(mark, 3, 3);
+    const QString value = QString::number(points[marked].y(), 'g', 6);
     const double w = fm.horizontalAdvance(value) + 6;
-    const double tx = std::clamp(last.x() - w - 4, plot.left() + 2, plot.right() - w - 2);
-    const double ty = std::clamp(last.y() - fm.height() - 4, plot.top() + 2, plot.bottom() - fm.height() - 2);
+    const double tx = std::clamp(mark.x() - w - 4, plot.left() + 2, plot.right() - w - 2);
+    const double ty = std::clamp(mark.y() - fm.height() - 4, plot.top() + 2, plot.bottom() - fm.height() - 2);
     p.setPen(QColor(20, 20, 20));
     p.drawText(QRectF(tx, ty, w, fm.height()), Qt::AlignCenter, value);
   }
@@ -90,6 +100,12 @@ void ObjectivePlot::setDuration(double seconds) {
 
 void ObjectivePlot::setOptions(SeriesPlotOptions options) {
   options_ = std::move(options);
+  update();
+}
+
+void ObjectivePlot::setCursorTime(std::optional<double> seconds) {
+  if (options_.cursor_s == seconds) return;
+  options_.cursor_s = seconds;
   update();
 }
 

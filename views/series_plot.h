@@ -19,10 +19,11 @@ struct SeriesPlotOptions {
   QColor colour = QColor(0, 114, 178);
   double duration_s = 0;               ///< x axis [0, duration]; 0: up to the last point
   std::optional<double> y_min, y_max;  ///< default: the data's range, including 0
+  std::optional<double> cursor_s;      ///< a vertical line at this time; its point is the one marked
 };
 
-/// One polyline of (t, F) points in `area`, with axes, ticks and tick labels; the last point is
-/// marked and its value printed.
+/// One polyline of (t, F) points in `area`, with axes, ticks and tick labels; the last point (or,
+/// with a cursor, the last point at or before the cursor) is marked and its value printed.
 void paint_series_plot(QPainter& painter, const QRectF& area, std::span<const QPointF> points,
                        const SeriesPlotOptions& options = {});
 
@@ -40,6 +41,9 @@ class ObjectivePlot : public QWidget {
   void setDuration(double seconds);
   void setOptions(SeriesPlotOptions options);
   const SeriesPlotOptions& options() const { return options_; }
+  /// the tick shown in the arena, as a vertical line (nullopt: none)
+  void setCursorTime(std::optional<double> seconds);
+  std::optional<double> cursorTime() const { return options_.cursor_s; }
 
   QSize sizeHint() const override { return {320, 180}; }
   QSize minimumSizeHint() const override { return {120, 80}; }

@@ -1,7 +1,9 @@
 // The playback controller: single steps, reset, scrubbing history equal to a headless run's poses,
-// the final score equal to evaluate_run's, pacing only by speed (never by the wall clock here).
+// the final score equal to evaluate_run's, pacing only by speed (never by the wall clock here);
+// F at a tick that was never shown equals the headless run's F at that tick.
 #include <QSignalSpy>
 #include <QtTest>
+#include <cmath>
 #include <memory>
 
 #include "app/playback_controller.h"
@@ -96,6 +98,42 @@ class PlaybackControllerTest : public QObject {
     views::ArenaSnapshot again;
     QVERIFY(p.historySnapshot(0, again));
     for (size_t i = 0; i < first.robots.size(); ++i) QCOMPARE(again.robots[i].pose, first.robots[i].pose);
+  }
+
+  void unshownTicksHaveTheHeadlessF_data() {
+    QTest::addColumn<QString>("task");
+    QTest::newRow("aac (count)") << "aac";
+    QTest::newRow("lcn (coverage of the final poses)") << "lcn";
+    QTest::newRow("foraging (deliveries over the whole run)") << "foraging";
+  }
+  void unshownTicksHaveTheHeadlessF() {
+    QFETCH(QString, task);
+    auto t = find_task(task.toStdString());
+    QVERIFY(t.ok());
+    auto world = std::make_shared<const World>(*t);
+    std::vector<double> headless_f;  // F if the run ended at tick k + 1
+    auto headless = evaluate_run(*world, *design_, 7, {}, [&](const Simulation& s) {
+      headless_f.push_back(s.objective_now().value);
+    });
+    QVERIFY(headless.ok());
+    PlaybackController p;
+    QSignalSpy finished(&p, &PlaybackController::runFinished);
+    QVERIFY(p.load(world, design_, 7));
+    p.setVisualisation(false);  // no snapshot while playing: F is recorded at the last tick only
+    p.setSpeed(PlaybackController::kMaxSpeed);
+    p.play();
+    QVERIFY(finished.wait(kTimeoutMs));
+    const std::vector<double> recorded = p.objectiveHistory();
+    QVERIFY(std::isnan(recorded[p.totalTicks() / 2]));  // the middle of the run was never shown
+    // forwards, then backwards (a fresh measure), then a snapshot's F
+    for (int tick : {1, 2, 300, 301, p.totalTicks() / 2, p.totalTicks() - 1, p.totalTicks(), 5, 1}) {
+      const ObjectiveResult f = p.objectiveAt(tick);
+      QCOMPARE(f.value, headless_f[tick - 1]);
+    }
+    views::ArenaSnapshot s;
+    QVERIFY(p.historySnapshot(450, s));
+    QCOMPARE(s.objective, headless_f[449]);
+    QVERIFY(std::isnan(p.objectiveAt(p.totalTicks() + 1).value));
   }
 
   void pauseStopsTheRun() {
