@@ -115,6 +115,7 @@ FsmEditor::FsmEditor(QWidget* parent) : QWidget(parent), document_(new FsmDocume
   });
 
   connect(document_, &FsmDocument::refused, this, &FsmEditor::showMessage);
+  connect(inspector_, &FsmInspector::refused, this, &FsmEditor::showMessage);
   connect(document_, &FsmDocument::changed, this, [this] {
     message_->clear();
     emit designChanged(canonical());

@@ -15,6 +15,7 @@
 
 #include "core/fsm/fsm_validator.h"
 #include "core/modules/module_registry.h"
+#include "views/checked_spin_box.h"
 #include "views/fsm_document.h"
 #include "views/fsm_labels.h"
 
@@ -170,14 +171,24 @@ void FsmInspector::addParameterRows(int module_id, bool behaviour, QWidget* form
     h->addWidget(row.slider, 1);
     const QString flag = row.flag;
     const bool integer = spec.type == ParamType::Integer;
+    // names the parameter in a refusal, e.g. "S0 τ (rwm): "
+    const QString symbol = QString("%1 (%2)").arg(qstr(spec.symbol), qstr(spec.flag));
+    auto where = [this, symbol] {
+      const QString owner = edge_ < 0 ? QString("S%1").arg(state_) : QString("S%1 transition %2").arg(state_).arg(edge_);
+      return QString("%1 %2: ").arg(owner, symbol);
+    };
     if (integer) {
-      row.int_box = new QSpinBox(line);
+      auto* box = new CheckedSpinBox(line);
+      row.int_box = box;
       row.int_box->setRange(static_cast<int>(spec.min), static_cast<int>(spec.max));
       h->addWidget(row.int_box);
+      connect(box, &CheckedSpinBox::refused, this, [this, where](const QString& why) { emit refused(where() + why); });
       connect(row.int_box, &QSpinBox::valueChanged, this, [this, flag](int v) { applyParameter(flag, v); });
       connect(row.int_box, &QSpinBox::editingFinished, document_, &FsmDocument::endParameterMerge);
     } else {
-      row.real_box = new QDoubleSpinBox(line);
+      auto* box = new CheckedDoubleSpinBox(line);
+      row.real_box = box;
+      connect(box, &CheckedDoubleSpinBox::refused, this, [this, where](const QString& why) { emit refused(where() + why); });
       row.real_box->setDecimals(2);
       row.real_box->setSingleStep(0.01);
       row.real_box->setRange(spec.min, spec.max);

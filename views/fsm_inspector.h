@@ -2,7 +2,9 @@
 /// The property pane of the FSM editor: for the selected state its behaviour and parameters, for
 /// the selected transition its condition, target and parameters. Every parameter has a slider and
 /// a spin box over its design-space range (integer or real, 0.01 steps), kept in sync; a slider
-/// drag is one undo step (FsmDocument merges the changes until the slider is released).
+/// drag is one undo step (FsmDocument merges the changes until the slider is released). A typed
+/// value reaches the document on Enter or focus-out; one outside the range is refused with a
+/// message (views/checked_spin_box.h), never clamped or truncated.
 #include <QString>
 #include <QVector>
 #include <QWidget>
@@ -54,6 +56,9 @@ class FsmInspector : public QWidget {
  signals:
   /// "make initial" moved the shown state to index 0: the canvas should select it
   void selectionRequested(int state, int edge);
+  /// a value typed in a spin box was refused (outside the range, too many decimals, not a number),
+  /// e.g. "S0 τ (rwm): value 150 outside [1, 100]"; the document keeps its value
+  void refused(const QString& message);
 
  private:
   struct ParamRow {
