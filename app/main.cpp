@@ -51,9 +51,18 @@ int main(int argc, char** argv) {
   } else if (!window.loadDesign(cli.isSet(fsm) ? cli.value(fsm) : QString::fromStdString(automode::kFig2Fsm), &error)) {
     std::fprintf(stderr, "automode-studio: --fsm: %s\n", qPrintable(error));
     return 2;
+  } else {
+    window.markDesignUnmodified();  // the design the studio opened on is nothing to save yet
   }
   if (cli.isSet(bench)) return automode::studio::run_playback_benchmark(window);
+  if (cli.isSet(shots)) {  // the tour sets its own sizes and offers nothing back
+    window.show();
+    automode::studio::start_screenshot_tour(window, cli.value(shots));
+    return app.exec();
+  }
+  window.restoreLayout();
   window.show();
-  if (cli.isSet(shots)) automode::studio::start_screenshot_tour(window, cli.value(shots));
+  // after a crash: the autosaved design and a C-Human session left running, offered back
+  QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
   return app.exec();
 }

@@ -1,13 +1,21 @@
 #pragma once
 /// The studio's window: the task panel, the PFSM editor beside the arena view, and docks for
-/// testing a design, automatic design and C-Human design sessions. Only wiring lives here.
+/// testing a design, automatic design and C-Human design sessions. Wiring, menus and the
+/// never-lose-work rules (prompts, autosave, recovery, the saved layout) live here.
+#include <QByteArray>
+#include <QList>
 #include <QMainWindow>
 #include <memory>
 
+#include "app/autosave.h"
+#include "app/unsaved_changes.h"
 #include "simulation/design.h"
+
+class QSplitter;
 
 namespace automode::views {
 class FsmEditor;
+class RobotInspector;
 }
 
 namespace automode::studio {
@@ -19,11 +27,14 @@ class ProtocolPanel;
 class SessionPanel;
 class TaskPanel;
 class TestPanel;
+class LiveLink;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  /// autosave_root: where the open design is autosaved (default: the application's data folder)
+  explicit MainWindow(QWidget* parent = nullptr, const QString& autosave_root = Autosaver::defaultRoot());
+  ~MainWindow() override;
 
   /// a task by built-in id or file; false with the message in the status bar
   bool loadTask(const QString& name_or_file, QString* error = nullptr);
@@ -41,15 +52,68 @@ class MainWindow : public QMainWindow {
   SessionPanel* sessions() { return sessions_; }
   ProtocolPanel* protocol() { return protocol_; }
   ControllerPanel* controllers() { return controllers_; }
+  /// the swarm's states on the graph and the robot clicked in the arena (the Robot dock)
+  LiveLink* liveLink() { return live_; }
+  views::RobotInspector* robotInspector() { return robot_; }
+  Autosaver* autosaver() { return autosaver_.get(); }
+  /// the longest time autosaving held the GUI thread (the JSON text and the hand-over), in µs
+  qint64 maxAutosaveMicros() const { return max_autosave_us_; }
   /// the design the arena plays and tests run: canonical FSM string or "weights:…"
   QString currentDesign() const { return current_design_; }
+  /// the .fsm file the design was opened from or saved to; empty for a new design
+  QString currentFile() const;
+
+  /// the question asked before unsaved work would be lost (tests answer it)
+  void setUnsavedPrompt(UnsavedPrompt prompt) { prompt_ = std::move(prompt); }
+  /// the design as loaded is the baseline: no prompt, nothing to autosave, until it is edited
+  void markDesignUnmodified();
+
+  /// File → New, Open, Save, Save as without dialogs; each asks the unsaved-changes question first
+  /// where work would be lost. saveFsmTo adds ".fsm" to a name without a suffix.
+  bool newFsm();
+  bool openFsmFile(const QString& path, QString* error = nullptr);
+  bool saveFsmTo(const QString& path, QString* error = nullptr);
+  /// the File dialogs' filters: .fsm first, plain FSM strings, everything
+  static QString fsmFileFilter();
+  /// "mydesign" → "mydesign.fsm"; a name that has a suffix is kept
+  static QString withFsmSuffix(const QString& path);
+
+  /// the dock layout, splitter sizes and geometry of the last session (QSettings); false if none
+  bool restoreLayout();
+  /// the layout the window was built with, every dock shown
+  void resetLayout();
+  /// designs and C-Human sessions that a crashed studio left behind, offered back one by one
+  /// (asks with message boxes); returns how many were recovered
+  int offerRecovery();
+  /// recovers one autosaved design into the editor (modified, with its original file as the file)
+  bool recoverDesign(const Autosaver::Orphan& orphan, QString* error = nullptr);
+  /// resumes a C-Human session left running: its task, its last FSM, its clock
+  bool resumeSessionRecord(const QString& path, QString* error = nullptr);
+
+  /// every dock's toggle, in the View menu
+  QList<QAction*> dockToggles() const;
+  /// (name, shortcut) of every action with a shortcut, for Help → Keyboard shortcuts
+  QList<QPair<QString, QString>> shortcutList() const;
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
+  void buildDocks();
   void buildMenus();
   void onDesignText(const QString& text);
+  void onDocumentChanged();
+  void updateTitle();
   void updateRecentMenu();
-  void openFsm();
-  void saveFsm(bool choose_path);
+  void openFsmDialog();
+  bool saveFsm(bool choose_path);
+  /// false when the user cancelled; true when nothing is lost (saved, discarded, or unmodified)
+  bool confirmDiscard(const QString& action);
+  /// false when the user cancelled quitting with a running C-Human session
+  bool confirmSessionQuit();
+  void saveLayout();
+  void showShortcuts();
+  void showAbout();
 
   views::FsmEditor* editor_;
   ArenaPanel* arena_;
@@ -59,9 +123,17 @@ class MainWindow : public QMainWindow {
   SessionPanel* sessions_;
   ProtocolPanel* protocol_;
   ControllerPanel* controllers_;
+  views::RobotInspector* robot_ = nullptr;
+  LiveLink* live_ = nullptr;
+  QSplitter* split_ = nullptr;
   QMenu* recent_ = nullptr;
-  QString fsm_path_;
+  QMenu* view_ = nullptr;
   QString current_design_;
+  UnsavedPrompt prompt_;
+  std::unique_ptr<Autosaver> autosaver_;
+  QByteArray default_state_;  ///< the dock layout as built, for View → Reset layout
+  QList<int> default_split_;
+  qint64 max_autosave_us_ = 0;
 };
 
 /// "S0 attraction"-style labels for the arena legend; one "network" or "controller" row otherwise

@@ -52,14 +52,14 @@ class Tour : public QObject {
         [this] { return save(window_.editor(), "editor.png"); },
         [this] { return save(window_.tasks(), "task.png"); },
         [this] {
-          raise("Test");
+          raise("testDock");
           window_.tests()->setSeedCount(10);
           return window_.tests()->run();
         },
         [this] { return !window_.tests()->running(); },
         [this] { return save(&window_, "test.png"); },
         [this] {
-          raise("Automatic design");
+          raise("designDock");
           DesignPanel* d = window_.designs();
           d->setMethod("chocolate");
           d->setBudget(5000);
@@ -77,7 +77,7 @@ class Tour : public QObject {
         },
         [this] { return !window_.designs()->running(); },
         [this] {
-          raise("C-Human session");
+          raise("sessionDock");
           SessionPanel* s = window_.sessions();
           s->setDesigner("tour");
           s->setRecordPath(scratch_.filePath("session.jsonl"));
@@ -85,7 +85,7 @@ class Tour : public QObject {
         },
         [this] { return save(&window_, "session.png"); },
         [this] {
-          raise("Protocol");
+          raise("protocolDock");
           // the reduced Study B: its run directory with the report when there is one, else the file
           ProtocolPanel* p = window_.protocol();
           if (!(QFileInfo::exists("runs/study-b-reduced/study.json") && p->openDirectory("runs/study-b-reduced") &&
@@ -96,7 +96,7 @@ class Tour : public QObject {
         [this] { return save(&window_, "protocol.png"); },
         [this] {
           // the U-Human loop on the example controller, built in a scratch copy
-          raise("Controller");
+          raise("controllerDock");
           const QString from = "resources/controllers/obstacle-avoidance", to = scratch_.filePath("obstacle-avoidance");
           QDir().mkpath(to);
           for (const QString& f : QDir(from).entryList(QDir::Files)) QFile::copy(from + "/" + f, to + "/" + f);

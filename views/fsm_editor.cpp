@@ -157,6 +157,14 @@ bool FsmEditor::openFile(const QString& path, QString* error) {
   return true;
 }
 
+void FsmEditor::newDesign() {
+  canvas_->clearSelection();
+  document_->reset(Pfsm{});
+  current_file_.clear();
+  document_->undoStack()->setClean();
+  emit currentFileChanged(current_file_);
+}
+
 bool FsmEditor::saveFile(const QString& path, QString* error) {
   QString message;
   if (!save_fsm_file(path, document_->fsm(), document_->positions(), &message)) return fail(message, error);

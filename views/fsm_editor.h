@@ -47,6 +47,8 @@ class FsmEditor : public QWidget {
 
   /// reads a .fsm file or a plain FSM string file (views/fsm_file.h); clears the undo history
   bool openFile(const QString& path, QString* error = nullptr);
+  /// an empty design with no file (File → New); clears the undo history
+  void newDesign();
   /// writes a .fsm file atomically
   bool saveFile(const QString& path, QString* error = nullptr);
   /// a pasted AutoMoDe or paper-dialect string replaces the FSM (one undo step, laid out anew)
