@@ -14,7 +14,9 @@ struct SeedFailure {
 
 struct SeedTestResult {
   QString design;                 ///< the design's text as tested
+  QString design_name;            ///< what the user calls it (file name), empty if unnamed
   QString task_id;
+  bool maximise = true;           ///< the task's objective: false for a lower-is-better task
   std::vector<quint64> seeds;     ///< first_seed, first_seed + 1, …
   std::vector<double> scores;     ///< F per seed, same order; NaN where the run failed
   double mean = 0;                ///< over the runs that did not fail (NaN if none)
@@ -26,6 +28,13 @@ struct SeedTestResult {
   /// scores of the runs that did not fail, in seed order
   std::vector<double> valid_scores() const;
 };
+
+/// "fig2.fsm", or for an unnamed design a short form of it: an FSM's states' behaviours
+/// ("attraction, stop"), "EvoStick network", else the text's start; at most `max_chars` characters.
+QString design_label(const QString& name, const QString& design, int max_chars = 40);
+
+/// "seeds 1–10", "seed 4", "seeds 5–7 (cancelled after 3)".
+QString seeds_label(const SeedTestResult& result);
 
 /// Mean and median of `values`; NaN for an empty list.
 double mean_of(const std::vector<double>& values);

@@ -52,6 +52,7 @@ bool SeedTestRunner::start(std::shared_ptr<const World> world, const QString& de
     SeedTestResult r;
     r.design = text;
     r.task_id = QString::fromStdString(world->task.id);
+    r.maximise = world->task.objective.direction == Direction::Max;
     // chunks of a few runs per thread, so cancel() takes effect after the runs in flight
     const int chunk = 2 * jobs;
     auto last_report = std::chrono::steady_clock::now() - kProgressInterval;
