@@ -6,7 +6,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
-#include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
 #include <QTimer>
@@ -47,9 +46,11 @@ const std::vector<double>& ArenaPanel::speedLadder() {
 
 ArenaPanel::ArenaPanel(QWidget* parent) : QWidget(parent) {
   view_ = new views::ArenaView;
-  view_->setMinimumSize(240, 240);
+  // small minimums: at 1280×800 the panel shares the width with the task dock and the editor
+  view_->setMinimumSize(200, 200);
+  view_->setCaptionVisible(false);  // time, F and seed are the panel's own labels (the caption is cut when narrow)
   plot_ = new views::ObjectivePlot;
-  plot_->setMinimumSize(160, 120);
+  plot_->setMinimumSize(140, 120);
   objective_ = new QLabel;
   objective_->setStyleSheet("font-size: 16pt; font-weight: bold");
   time_ = new QLabel;
@@ -76,12 +77,20 @@ ArenaPanel::ArenaPanel(QWidget* parent) : QWidget(parent) {
   fit_action_ = action(tr("Fit the arena view"), QKeySequence(tr("Ctrl+Shift+A")));
   install_space_to_play(this, play_action_);
 
-  play_ = new QPushButton(tr("Play"));
-  play_->setToolTip(with_shortcut(play_action_));
-  step_ = new QPushButton(tr("Step"));
-  step_->setToolTip(with_shortcut(step_action_));
-  reset_ = new QPushButton(tr("Reset"));
-  reset_->setToolTip(with_shortcut(reset_action_));
+  // tool buttons: as wide as their text (a push button is at least 80 px in most styles)
+  auto button = [](const QString& text, const QAction* a) {
+    auto* b = new QToolButton;
+    b->setText(text);
+    b->setToolTip(with_shortcut(a));
+    b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    return b;
+  };
+  play_ = button(tr("Play"), play_action_);
+  play_->setMinimumWidth(std::max(play_->sizeHint().width(),
+                                  play_->fontMetrics().horizontalAdvance(tr("Pause")) + play_->sizeHint().width() -
+                                      play_->fontMetrics().horizontalAdvance(tr("Play"))));
+  step_ = button(tr("Step"), step_action_);
+  reset_ = button(tr("Reset"), reset_action_);
   seed_ = new QSpinBox;
   seed_->setRange(1, 2'000'000'000);
   seed_->setValue(1);
@@ -122,14 +131,18 @@ ArenaPanel::ArenaPanel(QWidget* parent) : QWidget(parent) {
   trails_->setObjectName("trails");
 
   // three short rows, so every control keeps its size beside the editor at 1280×800
+  // the labels as wide as their widest text, so the slider does not jitter as they change
+  rtf_->setMinimumWidth(rtf_->fontMetrics().horizontalAdvance(tr("×%1 real time").arg(88888)));
+  rtf_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   auto* timeline = new QHBoxLayout;
   timeline->addWidget(slider_, 1);
   timeline->addWidget(time_);
+  timeline->addWidget(rtf_);
   auto* controls = new QHBoxLayout;
   for (QWidget* w : std::initializer_list<QWidget*>{play_, step_, reset_, seed_}) controls->addWidget(w);
   controls->addStretch(1);
   auto* options = new QHBoxLayout;
-  for (QWidget* w : std::initializer_list<QWidget*>{speed_, visualisation_, overlays_, rtf_}) options->addWidget(w);
+  for (QWidget* w : std::initializer_list<QWidget*>{speed_, visualisation_, overlays_}) options->addWidget(w);
   options->addStretch(1);
 
   auto* side = new QVBoxLayout;
@@ -161,9 +174,9 @@ ArenaPanel::ArenaPanel(QWidget* parent) : QWidget(parent) {
   connect(faster_action_, &QAction::triggered, this, [this] { changeSpeed(+1); });
   connect(slower_action_, &QAction::triggered, this, [this] { changeSpeed(-1); });
   connect(fit_action_, &QAction::triggered, view_, &views::ArenaView::resetView);
-  connect(play_, &QPushButton::clicked, play_action_, &QAction::trigger);
-  connect(step_, &QPushButton::clicked, step_action_, &QAction::trigger);
-  connect(reset_, &QPushButton::clicked, reset_action_, &QAction::trigger);
+  connect(play_, &QToolButton::clicked, play_action_, &QAction::trigger);
+  connect(step_, &QToolButton::clicked, step_action_, &QAction::trigger);
+  connect(reset_, &QToolButton::clicked, reset_action_, &QAction::trigger);
   connect(seed_, &QSpinBox::editingFinished, this, [this] {
     if (playback_.seed() != static_cast<uint64_t>(seed_->value())) reload();
   });
@@ -251,6 +264,8 @@ void ArenaPanel::onRunLoaded() {
     slider_->setRange(0, playback_.totalTicks());
     slider_->setValue(0);
   }
+  const double total_s = playback_.totalTicks() * (world_ ? world_->task.tick_s : 0.1);
+  time_->setMinimumWidth(time_->fontMetrics().horizontalAdvance(tr("%1 / %2 s").arg(total_s, 0, 'f', 1).arg(total_s, 0, 'f', 0)));
   previous_ = {};
   current_ = {};
   if (playback_.takeSnapshot(current_)) {
@@ -320,7 +335,12 @@ void ArenaPanel::showTick(const views::ArenaSnapshot& s) {
   shown_tick_ = s.tick;
   emit frameShown(s);
   objective_->setText(objective_text(s.objective));
-  plot_->setCursorTime(s.time_s);
+  if (s.tick > plot_tick_ && !std::isnan(s.objective)) {  // e.g. where a pause stopped between two pictures
+    if (s.tick - plot_tick_ > plotStride()) plot_gap_ = true;
+    plot_->append(s.time_s, s.objective);
+    plot_tick_ = s.tick;
+  }
+  plot_->setCursorTime(s.time_s, s.objective);
   showTime(s.tick);
   const QSignalBlocker block(slider_);
   slider_->setValue(s.tick);

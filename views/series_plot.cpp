@@ -24,21 +24,31 @@ void paint_series_plot(QPainter& p, const QRectF& area, std::span<const QPointF>
   if (o.y_min) y_lo = *o.y_min;
   if (o.y_max) y_hi = *o.y_max;
   if (!(x_hi > 0)) x_hi = 1;
-  const AxisTicks xt = nice_ticks(0, x_hi, 6);
   p.save();
   p.setRenderHint(QPainter::Antialiasing, true);
   const PlotFrame frame(p, area, nice_ticks(y_lo, y_hi, 5), o.title, o.y_label, o.x_label.isEmpty() ? 1 : 2);
   frame.paint(p);
   const QRectF plot = frame.plot();
+  const QFontMetricsF fm(p.font());
+  // every tick marked, every k-th labelled: as many labels as fit side by side in a narrow plot
+  const AxisTicks xt = nice_ticks(0, x_hi, 6);
+  double widest = 0;
+  for (double v : xt.values) widest = std::max(widest, fm.horizontalAdvance(tick_label(v, xt.step)));
+  const int n = static_cast<int>(xt.values.size());
+  int every = 1;
+  // a divisor of the tick count, so the last tick (the run's end) keeps its label
+  while (every < n - 1 && (((n - 1) % every) != 0 || ((n - 1) / every + 1) * (widest + 8) > plot.width() + widest))
+    ++every;
   auto px = [&](double t) { return plot.left() + (t - xt.lo) / (xt.hi - xt.lo) * plot.width(); };
 
   // x ticks and labels
-  const QFontMetricsF fm(p.font());
   p.setPen(QColor(40, 40, 40));
-  for (double v : xt.values) {
-    const double x = px(v);
-    p.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + 4));
-    p.drawText(QRectF(x - 40, plot.bottom() + 5, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop, tick_label(v, xt.step));
+  for (int i = 0; i < n; ++i) {
+    const double x = px(xt.values[i]);
+    p.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + (i % every == 0 ? 4 : 2)));
+    if (i % every == 0)
+      p.drawText(QRectF(x - 40, plot.bottom() + 5, 80, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
+                 tick_label(xt.values[i], xt.step));
   }
   if (!o.x_label.isEmpty())
     p.drawText(QRectF(plot.left(), plot.bottom() + 5 + fm.height(), plot.width(), fm.height()), Qt::AlignCenter,
@@ -61,11 +71,14 @@ void paint_series_plot(QPainter& p, const QRectF& area, std::span<const QPointF>
   }
   p.setPen(QPen(o.colour, 1.8));
   p.drawPolyline(line);
-  if (marked >= 0) {
-    const QPointF mark(px(points[marked].x()), frame.yToPixel(points[marked].y()));
+  std::optional<QPointF> at;  // (t, F) marked with its value
+  if (o.cursor_s && o.cursor_value && std::isfinite(*o.cursor_value)) at = QPointF(*o.cursor_s, *o.cursor_value);
+  else if (marked >= 0) at = points[marked];
+  if (at) {
+    const QPointF mark(px(at->x()), frame.yToPixel(at->y()));
     p.setBrush(o.colour);
     p.drawEllipse(mark, 3, 3);
-    const QString value = QString::number(points[marked].y(), 'g', 6);
+    const QString value = QString::number(at->y(), 'g', 6);
     const double w = fm.horizontalAdvance(value) + 6;
     const double tx = std::clamp(mark.x() - w - 4, plot.left() + 2, plot.right() - w - 2);
     const double ty = std::clamp(mark.y() - fm.height() - 4, plot.top() + 2, plot.bottom() - fm.height() - 2);
@@ -103,9 +116,11 @@ void ObjectivePlot::setOptions(SeriesPlotOptions options) {
   update();
 }
 
-void ObjectivePlot::setCursorTime(std::optional<double> seconds) {
-  if (options_.cursor_s == seconds) return;
+void ObjectivePlot::setCursorTime(std::optional<double> seconds, double value) {
+  const std::optional<double> v = seconds && std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
+  if (options_.cursor_s == seconds && options_.cursor_value == v) return;
   options_.cursor_s = seconds;
+  options_.cursor_value = v;
   update();
 }
 

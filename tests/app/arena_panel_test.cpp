@@ -12,6 +12,8 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QSplitter>
+#include <QMainWindow>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -115,6 +117,8 @@ class ArenaPanelTest : public QObject {
     QCOMPARE(f.panel->shownTick(), 100);
     QVERIFY(f.panel->plot()->cursorTime().has_value());
     QCOMPARE(*f.panel->plot()->cursorTime(), 10.0);
+    QVERIFY(f.panel->plot()->cursorValue().has_value());  // F at the cursor: the tick's, not a neighbour's
+    QCOMPARE(QString::number(*f.panel->plot()->cursorValue(), 'g', 6), child<QLabel>(*f.panel, "objective")->text());
     QCOMPARE(shown.count(), 1);
     QCOMPARE(shown.at(0).at(0).value<views::ArenaSnapshot>().tick, 100);
   }
@@ -156,7 +160,7 @@ class ArenaPanelTest : public QObject {
     QVERIFY(f.playTo(100));
     const int live = f.panel->playback()->tick();
     f.panel->timeSlider()->setValue(10);
-    child<QPushButton>(*f.panel, "step")->click();
+    child<QAbstractButton>(*f.panel, "step")->click();
     QCOMPARE(f.panel->shownTick(), 11);
     QCOMPARE(f.panel->timeSlider()->value(), 11);
     QCOMPARE(f.panel->playback()->tick(), live);  // nothing simulated
@@ -229,8 +233,13 @@ class ArenaPanelTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QCoreApplication::processEvents();
+    QCOMPARE(w.size(), QSize(1280, 800));  // nothing's minimum size pushes the window wider or taller
     ArenaPanel* panel = w.arena();
     QVERIFY(panel->isVisible());
+    QVERIFY(w.rect().contains(QRect(panel->mapTo(&w, QPoint(0, 0)), panel->size())));
+    panel->playback()->play();  // the real-time factor shows while playing
+    QVERIFY(QTest::qWaitFor([&] { return !child<QLabel>(*panel, "rtf")->text().isEmpty(); }, kTimeoutMs));
+    panel->playback()->pause();
     QList<QWidget*> controls;
     for (QWidget* c : panel->findChildren<QWidget*>())
       if (c->isVisible() && (qobject_cast<QAbstractButton*>(c) || qobject_cast<QComboBox*>(c) ||
@@ -254,15 +263,15 @@ class ArenaPanelTest : public QObject {
         QVERIFY2(!r.intersects(s), qPrintable(c->objectName() + " overlaps " + d->objectName()));
       }
     }
-    QVERIFY(panel->view()->width() >= 240 && panel->view()->height() >= 240);
-    QVERIFY(panel->plot()->width() >= 160 && panel->plot()->height() >= 120);
+    QVERIFY(panel->view()->width() >= 200 && panel->view()->height() >= 200);
+    QVERIFY(panel->plot()->width() >= 140 && panel->plot()->height() >= 120);
   }
 
   void spacePlaysAndPausesWhereverTheFocusIs() {  // B5
     Fixture f;
     QApplication::setActiveWindow(&f.window);
     QVERIFY(QTest::qWaitForWindowActive(&f.window));
-    auto* step = child<QPushButton>(*f.panel, "step");
+    auto* step = child<QAbstractButton>(*f.panel, "step");
     auto* vis = child<QCheckBox>(*f.panel, "visualisation");
     for (QWidget* focus : std::initializer_list<QWidget*>{step, vis, f.panel->timeSlider(), f.panel->speedChoice(),
                                                          f.panel->view()}) {
@@ -295,7 +304,7 @@ class ArenaPanelTest : public QObject {
       QVERIFY2(!a->shortcut().isEmpty(), qPrintable(a->text()));
       QVERIFY2(a->toolTip().contains(a->shortcut().toString(QKeySequence::NativeText)), qPrintable(a->toolTip()));
     }
-    QVERIFY(child<QPushButton>(*f.panel, "play")->toolTip().contains("Space"));
+    QVERIFY(child<QAbstractButton>(*f.panel, "play")->toolTip().contains("Space"));
     f.panel->view()->setFocus();
     QTest::keyClick(f.panel->view(), Qt::Key_Period);  // step
     QTRY_COMPARE_WITH_TIMEOUT(f.panel->shownTick(), 1, kTimeoutMs);
