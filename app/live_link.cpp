@@ -54,6 +54,7 @@ void LiveLink::forget() {
   shown_ = {};
   shown_states_.clear();
   recent_.clear();
+  recorded_.clear();
   flashes_.clear();
   fade_->stop();
 }
@@ -97,7 +98,12 @@ void LiveLink::showFrame(const views::ArenaSnapshot& s) {
   for (size_t i = 0; i < n; ++i) states[i] = s.robots[i].state;
   if (s.tick > 0 && s.time_s > 0 && inspector_) inspector_->setTickSeconds(s.time_s / s.tick);
 
-  const bool same_run = have_shown_ && n == shown_states_.size() && s.seed == shown_.seed;
+  const bool live = n > 0 && s.robots[0].readings.recorded;
+  bool same_run = have_shown_ && n == shown_states_.size() && s.seed == shown_.seed;
+  // a live tick before the last one kept: the run was reloaded (a scrubbed tick is never live)
+  if (live && s.tick + 1 < static_cast<int>(recorded_.size())) same_run = false;
+  if (!same_run) recorded_.clear();
+  if (live) remember(s);
   if (!same_run || s.tick < shown_.tick) {
     // another run, or back in time: the robots' transitions up to this tick, from the history
     recent_.assign(n, {});
@@ -113,16 +119,42 @@ void LiveLink::showFrame(const views::ArenaSnapshot& s) {
   have_shown_ = true;
   if (!flashes_.empty() && !fade_->isActive()) fade_->start();
   publish();
-  if (inspector_ && selected_ >= 0) inspector_->showRobot(selected_, shown_, transitions(selected_));
+  if (selected_ >= 0) showInspector();
+}
+
+bool LiveLink::recorded(int tick) const {
+  return tick >= 0 && tick < static_cast<int>(recorded_.size()) && !recorded_[static_cast<size_t>(tick)].empty();
+}
+
+void LiveLink::remember(const views::ArenaSnapshot& s) {
+  if (s.tick < 0) return;
+  if (recorded_.size() <= static_cast<size_t>(s.tick)) recorded_.resize(static_cast<size_t>(s.tick) + 1);
+  std::vector<Recorded>& r = recorded_[static_cast<size_t>(s.tick)];
+  r.resize(s.robots.size());
+  for (size_t i = 0; i < r.size(); ++i) r[i] = {s.robots[i].proximity, s.robots[i].readings};
+}
+
+void LiveLink::showInspector() {
+  if (!inspector_) return;
+  if (selected_ < 0 || !have_shown_) return inspector_->clear();
+  const auto robot = static_cast<size_t>(selected_);
+  if (robot < shown_.robots.size() && !shown_.robots[robot].readings.recorded && recorded(shown_.tick) &&
+      robot < recorded_[static_cast<size_t>(shown_.tick)].size()) {
+    // a scrubbed tick that was shown live: its readings from then
+    views::ArenaSnapshot s = shown_;
+    const Recorded& r = recorded_[static_cast<size_t>(shown_.tick)][robot];
+    s.robots[robot].proximity = r.proximity;
+    s.robots[robot].readings = r.readings;
+    return inspector_->showRobot(selected_, s, transitions(selected_));
+  }
+  inspector_->showRobot(selected_, shown_, transitions(selected_));
 }
 
 void LiveLink::selectRobot(int robot) {
   selected_ = robot < 0 ? -1 : robot;
   if (view_ && view_->selectedRobot() != selected_) view_->setSelectedRobot(selected_);
   publish();
-  if (!inspector_) return;
-  if (selected_ >= 0 && have_shown_) inspector_->showRobot(selected_, shown_, transitions(selected_));
-  else inspector_->clear();
+  showInspector();
 }
 
 void LiveLink::fadeFlashes() {

@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QPointer>
 #include <QStringList>
+#include <array>
 #include <deque>
 #include <functional>
 #include <vector>
@@ -57,6 +58,8 @@ class LiveLink : public QObject {
   const views::FsmLiveState& overlay() const { return overlay_; }
   /// robot's latest transitions up to the tick shown, newest first
   std::vector<views::RobotTransition> transitions(int robot) const;
+  /// true if the readings of `tick` were kept (the tick was shown live)
+  bool recorded(int tick) const;
   int selectedRobot() const { return selected_; }
 
  public slots:
@@ -76,6 +79,8 @@ class LiveLink : public QObject {
   bool scan(int from, int to, bool flash);
   void record(int tick, int robot, int from, int to, bool flash);
   void fadeFlashes();
+  void remember(const views::ArenaSnapshot& live);
+  void showInspector();
   void publish();
 
   struct ActiveFlash {
@@ -93,6 +98,14 @@ class LiveLink : public QObject {
   views::ArenaSnapshot shown_;  ///< the tick shown last (the inspector's source between frames)
   bool have_shown_ = false;
   std::vector<int> shown_states_;
+  /// what the inspector shows of a robot beyond its pose and state, at every live tick shown
+  /// (index = tick; empty for ticks not shown): a scrub back to such a tick still shows its
+  /// readings. GUI-side copies of the snapshots, so the run thread records nothing for it.
+  struct Recorded {
+    std::array<double, 8> proximity{};
+    views::RobotReadings readings;
+  };
+  std::vector<std::vector<Recorded>> recorded_;
   std::vector<std::deque<views::RobotTransition>> recent_;  ///< per robot, newest first
   std::vector<ActiveFlash> flashes_;
   int selected_ = -1;

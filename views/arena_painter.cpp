@@ -192,7 +192,7 @@ void paint_robots(QPainter& p, const ArenaTransform& t, const ArenaSnapshot& s, 
   }
 }
 
-QColor selected_robot_colour() { return QColor(255, 110, 0); }
+QColor selected_robot_colour() { return QColor(255, 0, 200); }
 
 namespace {
 // radius of a robot's disc as paint_robots draws it, in pixels

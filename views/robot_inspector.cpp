@@ -15,8 +15,8 @@ namespace automode::views {
 
 namespace {
 
-constexpr const char* kFields[] = {"state", "pose", "wheels", "ground", "neighbours", "attraction",
-                                   "proximity", "light", "transitions"};
+constexpr const char* kFields[] = {"note",      "state",     "pose",  "wheels", "ground",
+                                   "neighbours", "attraction", "proximity", "light", "transitions"};
 constexpr int kShownTransitions = 8;
 
 QString fixed(double v, int decimals) { return QString::number(v, 'f', decimals); }
@@ -52,6 +52,11 @@ RobotInspector::RobotInspector(QWidget* parent) : QWidget(parent) {
   QFont bold = title_->font();
   bold.setBold(true);
   title_->setFont(bold);
+  auto* note = new QLabel;
+  note->setObjectName("note");
+  note->setStyleSheet("color: #666");
+  note->setWordWrap(true);
+  fields_.insert("note", note);
   follow_ = new QCheckBox(tr("follow"));
   follow_->setToolTip(tr("Keep the arena centred on this robot (dragging the arena turns it off)"));
   connect(follow_, &QCheckBox::toggled, this, &RobotInspector::followChanged);
@@ -104,6 +109,7 @@ RobotInspector::RobotInspector(QWidget* parent) : QWidget(parent) {
   top->addWidget(follow_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
+  layout->addWidget(note);
   layout->addWidget(body_, 1);
   clear();
 }
@@ -148,6 +154,8 @@ void RobotInspector::showRobot(int robot, const ArenaSnapshot& s, const std::vec
   value("pose")->setText(tr("x %1  y %2 m  θ %3").arg(fixed(r.pose.x, 3), fixed(r.pose.y, 3), degrees(r.pose.theta)));
 
   const RobotReadings& m = r.readings;
+  value("note")->setText(m.recorded ? QString() : tr("Sensor readings and wheel speeds were not recorded at this tick "
+                                                     "(they are kept for the ticks shown while the run played)."));
   if (m.recorded) {
     value("wheels")->setText(tr("L %1  R %2 m/s").arg(fixed(m.wheels.left, 3), fixed(m.wheels.right, 3)));
     value("ground")->setText(tr("%1 · raw %2 %3 %4")
@@ -160,10 +168,9 @@ void RobotInspector::showRobot(int robot, const ArenaSnapshot& s, const std::vec
     value("proximity")->setText(eight(r.proximity));
     value("light")->setText(eight(m.light));
   } else {
-    // a snapshot rebuilt from the history: the run keeps poses and states of every tick, not readings
-    const QString none = tr("not recorded at a scrubbed tick");
+    // a tick rebuilt from the history: the run keeps poses and states of every tick, not readings
     for (const char* name : {"wheels", "ground", "neighbours", "attraction", "proximity", "light"})
-      value(name)->setText(none);
+      value(name)->setText(QStringLiteral("–"));
   }
 
   QStringList lines;

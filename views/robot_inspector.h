@@ -43,8 +43,8 @@ class RobotInspector : public QWidget {
   bool follow() const;
   void setFollow(bool on);
 
-  /// the text of one field, by name: "title", "state", "pose", "proximity", "light", "ground",
-  /// "neighbours", "attraction", "wheels", "transitions" (for tests and screen readers)
+  /// the text of one field, by name: "title", "note" (readings not recorded), "state", "pose",
+  /// "proximity", "light", "ground", "neighbours", "attraction", "wheels", "transitions"
   QString field(const QString& name) const;
 
  signals:

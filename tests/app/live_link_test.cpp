@@ -239,6 +239,37 @@ class LiveLinkTest : public QObject {
     const QPointF centre = arena.view()->transform().viewport().center();
     QVERIFY((arena.view()->transform().toPixel({q.x, q.y}) - centre).manhattanLength() < 1.0);
     QCOMPARE(inspector.field("title"), QString("Robot 4 of %1 · tick 50").arg(n));
+    QVERIFY(inspector.field("note").isEmpty());
+
+    // scrubbed back to a tick that was shown live: its readings are still there
+    inspector.findChild<QCheckBox*>()->click();  // follow off
+    arena.timeSlider()->setValue(45);
+    QTRY_COMPARE(inspector.field("title"), QString("Robot 4 of %1 · tick 45").arg(n));
+    QVERIFY(!arena.view()->snapshot()->robots[robot].readings.recorded);  // the history has none
+    QVERIFY(link.recorded(45));
+    QVERIFY(inspector.field("note").isEmpty());
+    QVERIFY(inspector.field("proximity").contains("0."));
+  }
+
+  void aScrubbedTickNeverShownLiveHasNoReadings() {
+    FakeHistory h = three_robots();
+    LiveLink link;
+    views::RobotInspector inspector;
+    link.attach(nullptr, nullptr, &inspector);
+    link.setStatesSource(h.source());
+    ArenaSnapshot live = h.at(0);
+    for (auto& r : live.robots) r.readings.recorded = true;
+    link.showFrame(live);
+    link.selectRobot(2);
+    QVERIFY(inspector.field("note").isEmpty());
+    link.showFrame(h.at(4));  // scrubbed to (the history only: no readings)
+    QVERIFY(!link.recorded(4));
+    QCOMPARE(inspector.field("neighbours"), QString("–"));
+    QVERIFY(inspector.field("note").contains("not recorded"));
+    QVERIFY(inspector.field("transitions").contains("tick 3"));
+    link.showFrame(live);  // a live tick 0 again: another run, nothing kept from the old one
+    QVERIFY(link.recorded(0));
+    QVERIFY(!link.recorded(4));
   }
 };
 

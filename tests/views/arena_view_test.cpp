@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tasks/task_catalog.h"
+#include "views/arena_painter.h"
 #include "views/arena_view.h"
 #include "views/state_colours.h"
 
@@ -136,7 +137,10 @@ class ArenaViewTest : public QObject {
       for (int dy = -20; dy <= 20; ++dy)
         for (int dx = -20; dx <= 20; ++dx) {
           const QColor c(img.pixel((robot1 + QPointF(dx, dy)).toPoint()));
-          if (std::abs(c.red() - 255) < 12 && std::abs(c.green() - 110) < 12 && c.blue() < 12) ++n;
+          const QColor ring = selected_robot_colour();
+          if (std::abs(c.red() - ring.red()) < 12 && std::abs(c.green() - ring.green()) < 12 &&
+              std::abs(c.blue() - ring.blue()) < 12)
+            ++n;
         }
       return n;
     };

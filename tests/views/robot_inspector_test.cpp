@@ -59,6 +59,7 @@ class RobotInspectorTest : public QObject {
     QCOMPARE(inspector.field("light"), QString("0.00 0.00 0.25 0.00\n0.00 0.00 0.00 0.00"));
     QVERIFY(inspector.field("ground").startsWith("black"));
     QCOMPARE(inspector.field("neighbours"), QString("3"));
+    QVERIFY(inspector.field("note").isEmpty());
     QCOMPARE(inspector.field("attraction"), QString("0.0141 at 45°"));
     QVERIFY(inspector.field("wheels").contains("0.100") && inspector.field("wheels").contains("-0.050"));
     // newest first, with tick, time and state names
@@ -74,7 +75,8 @@ class RobotInspectorTest : public QObject {
     s.robots[1].readings.recorded = false;  // as PlaybackController::historySnapshot builds it
     inspector.showRobot(1, s, kLast);
     for (const char* name : {"proximity", "light", "ground", "neighbours", "attraction", "wheels"})
-      QCOMPARE(inspector.field(name), QString("not recorded at a scrubbed tick"));
+      QCOMPARE(inspector.field(name), QString("–"));
+    QVERIFY(inspector.field("note").contains("not recorded at this tick"));
     // what the history does hold is still shown
     QCOMPARE(inspector.field("state"), QString("S1"));
     QVERIFY(inspector.field("pose").contains("0.250"));
