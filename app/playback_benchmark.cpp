@@ -14,6 +14,8 @@
 #include "app/task_panel.h"
 #include "simulation/evaluation.h"
 #include "views/arena_view.h"
+#include "views/fsm_canvas.h"
+#include "views/fsm_editor.h"
 
 namespace automode::studio {
 
@@ -90,6 +92,35 @@ int run_playback_benchmark(MainWindow& window, int runs) {
   playback->pause();
   std::printf("1x, visualisation on: %.1f frames shown per second, real-time factor %.2f\n", fps,
               playback->measuredRealTimeFactor());
+
+  // the same with the live link at work: the PFSM's counts and flashes repainted (as above), a
+  // robot selected in the Robot dock and followed (the world layer redrawn for every frame)
+  views::FsmCanvas* canvas = window.editor()->canvas();
+  if (!playback->load(world, design, 1)) return 2;
+  view->setSelectedRobot(0);
+  view->setFollowSelected(true);
+  const long linked_before = arena->framesShown();
+  QElapsedTimer linked_wall;
+  linked_wall.start();
+  playback->play();
+  run_event_loop_for(5000);
+  const double linked_fps = (arena->framesShown() - linked_before) * 1000.0 / linked_wall.elapsed();
+  playback->pause();
+  std::printf("1x, live PFSM counts on, robot 1 selected and followed: %.1f frames shown per second\n", linked_fps);
+  view->setFollowSelected(false);
+  view->setSelectedRobot(-1);
+  {  // one paint of the PFSM graph with the live overlay (counts and halos as the run left them)
+    QImage graph(canvas->viewport()->size(), QImage::Format_ARGB32_Premultiplied);
+    QElapsedTimer graph_clock;
+    graph_clock.start();
+    const int graph_paints = 200;
+    for (int i = 0; i < graph_paints; ++i) {
+      QPainter p(&graph);
+      canvas->viewport()->render(&p);
+    }
+    std::printf("PFSM graph paint with the live overlay (%dx%d): %.2f ms\n", canvas->viewport()->width(),
+                canvas->viewport()->height(), graph_clock.nsecsElapsed() / 1e6 / graph_paints);
+  }
 
   // one paint of the arena with 20 robots, trails and rays on, into an image of the view's size
   view->setOverlays({true, true, true, true});
