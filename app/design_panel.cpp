@@ -11,14 +11,17 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSpinBox>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <chrono>
 #include <climits>
 #include <nlohmann/json.hpp>
 
+#include "app/design_budget.h"
 #include "app/design_runner.h"
 #include "app/duration_format.h"
 #include "simulation/evaluation.h"
+#include "views/convergence_plot.h"
 
 namespace automode::studio {
 
@@ -51,6 +54,11 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignR
   budget_->setRange(1, 100000000);
   budget_->setSingleStep(1000);
   budget_->setValue(5000);
+  budget_min_ = new QLabel;
+  budget_min_->setObjectName("budgetMinimum");
+  auto* budget_row = new QHBoxLayout;
+  budget_row->addWidget(budget_, 1);
+  budget_row->addWidget(budget_min_);
   seed_ = new QSpinBox;
   seed_->setObjectName("seed");
   seed_->setRange(1, INT_MAX);  // the CLI's range: 1 … 2^31 − 1
@@ -68,7 +76,7 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignR
   dir_row->addWidget(choose_);
   auto* form = new QFormLayout;
   form->addRow(tr("Method"), method_);
-  form->addRow(tr("Budget (simulations)"), budget_);
+  form->addRow(tr("Budget (simulations)"), budget_row);
   form->addRow(tr("Seed"), seed_);
   form->addRow(tr("Threads"), jobs_);
   form->addRow(tr("Output"), dir_row);
@@ -81,6 +89,18 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignR
   resume_->setObjectName("resume");
   load_ = new QPushButton(tr("Load result"));
   load_->setObjectName("loadResult");
+  load_best_ = new QPushButton(tr("Load current best"));
+  load_best_->setObjectName("loadCurrentBest");
+  load_best_->setToolTip(tr("Put the best candidate so far into the editor (the design keeps running)"));
+  current_best_ = new QLabel(tr("Current best: –"));
+  current_best_->setObjectName("currentBest");
+  current_best_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  current_best_->setMinimumWidth(80);
+  convergence_ = new views::ConvergencePlot;
+  convergence_->setObjectName("convergence");
+  trace_timer_ = new QTimer(this);
+  trace_timer_->setInterval(500);  // the directory is re-read twice a second while the design runs
+  load_best_->setEnabled(false);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(start_);
   buttons->addWidget(cancel_);
@@ -104,6 +124,7 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignR
   best_ = label("best");
   status_ = label("status");
   status_->setWordWrap(true);
+  runs_->setWordWrap(true);  // after the end it says why fewer simulations than the budget were used
   auto* figures = new QFormLayout;
   figures->addRow(tr("Simulations"), runs_);
   figures->addRow(tr("Rate"), rate_label_);
@@ -122,33 +143,57 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignR
   live->addLayout(figures);
   live->addWidget(status_);
   live->addStretch(1);
+  auto* best_row = new QHBoxLayout;
+  best_row->addWidget(current_best_, 1);
+  best_row->addWidget(load_best_);
+  auto* convergence = new QVBoxLayout;
+  convergence->addWidget(convergence_, 1);
+  convergence->addLayout(best_row);
   auto* layout = new QHBoxLayout(this);
-  layout->addLayout(settings, 1);
-  layout->addLayout(live, 1);
-  layout->addStretch(1);
+  layout->addLayout(settings, 2);
+  layout->addLayout(live, 2);
+  layout->addLayout(convergence, 3);
 
   connect(start_, &QPushButton::clicked, this, [this] { start(); });
   connect(cancel_, &QPushButton::clicked, this, &DesignPanel::cancel);
   connect(resume_, &QPushButton::clicked, this, &DesignPanel::chooseResume);
   connect(load_, &QPushButton::clicked, this, &DesignPanel::loadResult);
+  connect(load_best_, &QPushButton::clicked, this, &DesignPanel::loadCurrentBest);
+  connect(trace_timer_, &QTimer::timeout, this, &DesignPanel::refreshTrace);
   connect(choose_, &QPushButton::clicked, this, &DesignPanel::chooseDirectory);
   connect(dir_, &QLineEdit::textEdited, this, [this] { dir_edited_ = true; });
   connect(method_, &QComboBox::currentTextChanged, this, &DesignPanel::refreshDefaultDirectory);
+  connect(method_, &QComboBox::currentTextChanged, this, &DesignPanel::applyMinimumBudget);
+  connect(budget_, &QSpinBox::valueChanged, this, [this] {
+    if (!runner_->running() && trace_.directory().isEmpty()) refreshTrace();
+  });
   connect(runner_, &DesignRunner::progress, this, &DesignPanel::onProgress);
   connect(runner_, &DesignRunner::finished, this, &DesignPanel::onFinished);
   connect(runner_, &DesignRunner::failed, this, [this](const QString& m) {
     status_->setText(tr("Failed: %1").arg(m));
-    updateButtons();
+    ended();
   });
   connect(runner_, &DesignRunner::cancelled, this, [this] {
     status_->setText(tr("Cancelled: resume %1 to finish it").arg(runner_->dir()));
-    updateButtons();
+    ended();
   });
   refreshDefaultDirectory();
+  applyMinimumBudget();
+  refreshTrace();
   updateButtons();
 }
 
 DesignPanel::~DesignPanel() = default;
+
+void DesignPanel::applyMinimumBudget() {
+  // the minimum Start would refuse below, shown and enforced as soon as the method is chosen
+  const long minimum = method_minimum_budget(method_->currentText().toStdString());
+  budget_->setMinimum(static_cast<int>(std::min<long>(minimum, INT_MAX)));
+  budget_min_->setText(tr("\u2265 %1").arg(minimum));
+  const QString tip = tr("%1 needs at least %2 simulations").arg(method_->currentText()).arg(minimum);
+  budget_min_->setToolTip(tip);
+  budget_->setToolTip(tip);
+}
 
 void DesignPanel::setTask(const QString& task_id, const QString& task_json) {
   task_id_ = task_id;
@@ -213,6 +258,7 @@ void DesignPanel::began() {
   rate_.add(now(), 0);
   progress_->setRange(0, static_cast<int>(std::min<long>(s.budget, INT_MAX)));
   progress_->setValue(0);
+  progress_->setFormat(QStringLiteral("%p%"));
   runs_->setText(tr("0 / %1").arg(s.budget));
   rate_label_->setText("–");
   eta_->setText("–");
@@ -220,7 +266,53 @@ void DesignPanel::began() {
   alive_->setText("–");
   best_->setText("–");
   status_->setText(tr("%1 on %2 in %3").arg(QString::fromStdString(s.method), QString::fromStdString(s.task_name), runner_->dir()));
+  trace_.setDirectory(runner_->dir());
+  refreshTrace();
+  trace_timer_->start();
   updateButtons();
+}
+
+void DesignPanel::ended() {
+  trace_timer_->stop();
+  // everything the design wrote, however much of the ledger is left to read
+  for (int k = 0; k < 1000 && (trace_.update() || !trace_.caughtUp()); ++k) {
+  }
+  refreshTrace();
+  updateButtons();
+}
+
+QString DesignPanel::currentBest() const { return QString::fromStdString(trace_.currentBest()); }
+
+void DesignPanel::refreshTrace() {
+  trace_.update();
+  const bool max = maximises();
+  auto f = [max](double cost) { return max ? -cost : cost; };
+  views::ConvergenceData d;
+  for (const ConvergencePoint& p : trace_.best()) d.best.emplace_back(static_cast<double>(p.runs), f(p.cost));
+  for (const ConvergencePoint& p : trace_.elites()) d.elites.emplace_back(static_cast<double>(p.runs), f(p.cost));
+  // the x axis spans the budget: the design's, or before one the budget box's
+  d.budget = static_cast<double>(runner_->settings().budget > 0 ? runner_->settings().budget : budget_->value());
+  d.lower_is_better = !max;
+  convergence_->setData(std::move(d));
+  const QString best = currentBest();
+  if (best.isEmpty()) {
+    current_best_->setText(tr("Current best: –"));
+    current_best_->setToolTip({});
+  } else {
+    const ConvergencePoint& p = trace_.best().back();
+    const bool evostick = runner_->settings().method == "evostick";
+    current_best_->setText(tr("Current best: %1 %2, estimated F %3")
+                               .arg(evostick ? tr("generation") : tr("iteration"))
+                               .arg(p.iteration)
+                               .arg(f(p.cost), 0, 'g', 5));
+    current_best_->setToolTip(best);
+  }
+  load_best_->setEnabled(!best.isEmpty());
+}
+
+void DesignPanel::loadCurrentBest() {
+  const QString best = currentBest();
+  if (!best.isEmpty()) emit designLoaded(best);
 }
 
 bool DesignPanel::maximises() const { return task_json_maximises(runner_->settings().task_text); }
@@ -248,9 +340,16 @@ void DesignPanel::onFinished(const QString& text, double cost, const QString& di
   const double score = maximises() ? -cost : cost;
   best_->setText(tr("mean F %1").arg(score, 0, 'g', 6));
   eta_->setText(format_hms(0));
-  progress_->setValue(progress_->maximum());
+  // what the design used, which a race that ends early leaves below the budget
+  const auto use = read_design_budget_use((dir + "/design.json").toStdString());
+  if (use) {
+    progress_->setRange(0, static_cast<int>(std::min<long>(use->budget, INT_MAX)));
+    progress_->setValue(static_cast<int>(std::min<long>(use->used, INT_MAX)));
+    progress_->setFormat(tr("%v of %m used"));
+    runs_->setText(budget_use_text(use->used, use->budget, use->stop_reason));
+  }
   status_->setText(tr("Finished: %1/design.json").arg(dir));
-  updateButtons();
+  ended();
   emit designFinished(text, score, dir);
 }
 

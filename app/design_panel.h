@@ -1,11 +1,15 @@
 #pragma once
-/// Automatic design from the studio: method, budget, seed, threads and output directory; Start,
-/// Cancel and Resume; live simulations done / budget, rate, ETA, iteration, alive candidates and
-/// the best so far; "Load result" hands the finished design to the editor.
+/// Automatic design from the studio: method, budget, seed, threads and output directory (the
+/// budget never below the method's minimum); Start, Cancel and Resume; live simulations done /
+/// budget, rate, ETA, iteration, alive candidates and the best so far; the convergence (best
+/// estimated F against simulations used, each iteration's elites) drawn as the design runs, from
+/// its directory; "Load current best" hands the best candidate so far to the editor at any moment,
+/// "Load result" the finished design. At the end the bar shows the simulations used, and why.
 #include <QDateTime>
 #include <QWidget>
 #include <functional>
 
+#include "app/design_trace.h"
 #include "app/rate_estimator.h"
 #include "core/design/design_job.h"
 
@@ -15,6 +19,11 @@ class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
+class QTimer;
+
+namespace automode::views {
+class ConvergencePlot;
+}
 
 namespace automode::studio {
 
@@ -41,6 +50,10 @@ class DesignPanel : public QWidget {
   bool running() const;
   /// the last finished design's text (empty if none)
   QString resultDesign() const { return result_; }
+  /// the best candidate so far of the running (or last) design, read from its directory
+  QString currentBest() const;
+  /// the design directory's convergence as plotted
+  const DesignTrace& trace() const { return trace_; }
 
   /// runs/<method>-<task>-<yyyyMMdd-HHmmss>
   static QString defaultOutputDirectory(const QString& method, const QString& task_id, const QDateTime& when);
@@ -53,6 +66,10 @@ class DesignPanel : public QWidget {
   void cancel();
   /// emits designLoaded with the last finished design
   void loadResult();
+  /// emits designLoaded with the best design so far, while the design runs or after it
+  void loadCurrentBest();
+  /// re-reads the design directory's log and ledger and redraws the convergence
+  void refreshTrace();
 
  signals:
   void designLoaded(const QString& design_text);
@@ -65,10 +82,12 @@ class DesignPanel : public QWidget {
   void began();
   void updateButtons();
   void refreshDefaultDirectory();
+  void applyMinimumBudget();
   void chooseDirectory();
   void chooseResume();
   double now() const;
   bool maximises() const;  ///< of the running (or last) job's task
+  void ended();            ///< reads the rest of the trace once the design stopped
 
   DesignRunner* runner_;
   std::function<double()> clock_;
@@ -78,6 +97,7 @@ class DesignPanel : public QWidget {
 
   QComboBox* method_;
   QSpinBox* budget_;
+  QLabel* budget_min_;
   QSpinBox* seed_;
   QSpinBox* jobs_;
   QLineEdit* dir_;
@@ -94,6 +114,11 @@ class DesignPanel : public QWidget {
   QLabel* alive_;
   QLabel* best_;
   QLabel* status_;
+  QLabel* current_best_;
+  QPushButton* load_best_;
+  views::ConvergencePlot* convergence_;
+  QTimer* trace_timer_;
+  DesignTrace trace_;
 };
 
 /// true unless the task's JSON says "direction": "min" (design.json's convention)

@@ -38,6 +38,21 @@ Expected<std::pair<std::string, double>> read_design_result(const std::string& p
   return Error{path + ": best: expected \"fsm\" or 50 \"weights\""};
 }
 
+Expected<DesignBudgetUse> read_design_budget_use(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Error{path + ": cannot read"};
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("simulations_used") || !j["simulations_used"].is_number_integer() ||
+      !j.contains("budget") || !j["budget"].is_number_integer())
+    return Error{path + ": not a design result: expected \"simulations_used\" and \"budget\""};
+  DesignBudgetUse u;
+  u.used = j["simulations_used"].get<long>();
+  u.budget = j["budget"].get<long>();
+  u.iterations = j.value("iterations", 0);
+  u.stop_reason = j.value("stop_reason", std::string());
+  return u;
+}
+
 DesignRunner::DesignRunner(QObject* parent) : QObject(parent) {}
 
 DesignRunner::~DesignRunner() {

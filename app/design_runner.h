@@ -59,6 +59,16 @@ class DesignRunner : public QObject {
 /// The best design of a finished job's design.json: its text and mean cost.
 Expected<std::pair<std::string, double>> read_design_result(const std::string& design_json_path);
 
+/// What a finished job's design.json says about its budget: simulations used of the budget and the
+/// method's stop rule ("survivors", "budget", "iteration budget", "generations", …).
+struct DesignBudgetUse {
+  long used = 0;
+  long budget = 0;
+  int iterations = 0;
+  std::string stop_reason;
+};
+Expected<DesignBudgetUse> read_design_budget_use(const std::string& design_json_path);
+
 }  // namespace automode::studio
 
 Q_DECLARE_METATYPE(automode::DesignProgress)
