@@ -15,6 +15,13 @@ namespace {
 const QColor kFlash(255, 190, 0);
 constexpr double kBadgeHeight = 18;
 constexpr double kHaloGap = 7;  // beyond the initial state's second ring (5 px)
+
+int count_of(const FsmLiveState& s, int state) {
+  return state >= 0 && state < static_cast<int>(s.counts.size()) ? s.counts[static_cast<size_t>(state)] : 0;
+}
+double share_of(const FsmLiveState& s, int state) {
+  return s.robots > 0 ? static_cast<double>(count_of(s, state)) / s.robots : 0;
+}
 }  // namespace
 
 FsmLiveGeometry live_geometry(const FsmCanvas& canvas) {
@@ -43,22 +50,38 @@ QRectF live_count_badge(const QRectF& node) {
 
 double live_halo_width(double share) { return share <= 0 ? 0 : 3 + 9 * std::clamp(share, 0.0, 1.0); }
 
-void paint_fsm_live_overlay(QPainter& p, const FsmLiveState& s, const FsmLiveGeometry& g) {
+void paint_fsm_live_underlay(QPainter& p, const FsmLiveState& s, const FsmLiveGeometry& g) {
   if (!s.active()) return;
   p.save();
   p.setRenderHint(QPainter::Antialiasing, true);
-
-  // flashes under the badges: a wide glow along each edge just taken
+  // flashes: a wide glow along each edge just taken, fading with its strength
   for (const FsmLiveState::Flash& f : s.flashes) {
     const double k = std::clamp(f.strength, 0.0, 1.0);
     if (k <= 0) continue;
     QColor c = kFlash;
     c.setAlphaF(0.35 + 0.6 * k);
-    QPen pen(c, 3 + 5 * k, Qt::SolidLine, Qt::RoundCap);
+    const QPen pen(c, 4 + 6 * k, Qt::SolidLine, Qt::RoundCap);
     for (const FsmLiveGeometry::Edge& e : g.edges)
       if (e.from == f.from && e.to == f.to) p.strokePath(e.path, pen);
   }
+  // the tint: a halo in the state's colour, wider and more opaque the larger the state's share
+  for (int i = 0; i < static_cast<int>(g.nodes.size()); ++i) {
+    const double w = live_halo_width(share_of(s, i));
+    if (w <= 0) continue;
+    QColor c = state_colour(i);
+    c.setAlphaF(0.3 + 0.6 * share_of(s, i));
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(c, w));
+    const double out = kHaloGap + w / 2;
+    p.drawEllipse(g.nodes[static_cast<size_t>(i)].adjusted(-out, -out, out, out));
+  }
+  p.restore();
+}
 
+void paint_fsm_live_overlay(QPainter& p, const FsmLiveState& s, const FsmLiveGeometry& g) {
+  if (!s.active()) return;
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing, true);
   const int n = static_cast<int>(g.nodes.size());
   QFont bold = p.font();
   bold.setBold(true);
@@ -66,19 +89,9 @@ void paint_fsm_live_overlay(QPainter& p, const FsmLiveState& s, const FsmLiveGeo
   const QFontMetricsF metrics(bold);
   for (int i = 0; i < n; ++i) {
     const QRectF node = g.nodes[static_cast<size_t>(i)];
-    const int count = i < static_cast<int>(s.counts.size()) ? s.counts[static_cast<size_t>(i)] : 0;
-    const double share = s.robots > 0 ? static_cast<double>(count) / s.robots : 0;
-    // the tint: a halo in the state's colour, wider and more opaque the larger the state's share
-    if (const double w = live_halo_width(share); w > 0) {
-      QColor c = state_colour(i);
-      c.setAlphaF(0.3 + 0.6 * share);
-      p.setBrush(Qt::NoBrush);
-      p.setPen(QPen(c, w));
-      const double out = kHaloGap + w / 2;
-      p.drawEllipse(node.adjusted(-out, -out, out, out));
-    }
+    const int count = count_of(s, i);
     if (i == s.selected_state) {
-      const double out = kHaloGap + live_halo_width(share) + 4;
+      const double out = kHaloGap + live_halo_width(share_of(s, i)) + 4;
       p.setBrush(Qt::NoBrush);
       p.setPen(QPen(selected_robot_colour(), 3));
       p.drawEllipse(node.adjusted(-out, -out, out, out));

@@ -1,8 +1,8 @@
 #pragma once
 /// The running swarm drawn over the PFSM graph: per state a count badge and a halo whose strength
 /// is the state's share of the swarm, a flash on each transition a robot has just taken, and a ring
-/// on the state of the robot selected in the arena. Painted by FsmCanvas over its scene (never into
-/// an SVG/PNG export); the numbers come from app/live_link.
+/// on the state of the robot selected in the arena. Painted by FsmCanvas under and over its scene
+/// (never into an SVG/PNG export); the numbers come from app/live_link.
 #include <QPainterPath>
 #include <QRectF>
 #include <vector>
@@ -45,8 +45,12 @@ struct FsmLiveGeometry {
 /// The canvas's current drawing (document positions and the node and edge shapes last built).
 FsmLiveGeometry live_geometry(const FsmCanvas& canvas);
 
-/// Paints `state` over a graph drawn as `geometry`, in the painter's (scene) coordinates. A flash
-/// lights every edge from → to: the engine does not say which of two parallel edges fired.
+/// The layer under the graph, in the painter's (scene) coordinates: the halos and the flashes. The
+/// edges, their labels and the nodes are drawn over it, so a lit edge glows round its line and never
+/// hides a label. A flash lights every edge from → to: the engine does not say which of two
+/// parallel edges fired.
+void paint_fsm_live_underlay(QPainter& painter, const FsmLiveState& state, const FsmLiveGeometry& geometry);
+/// The layer over the graph: the count badges, the selected robot's ring and its name.
 void paint_fsm_live_overlay(QPainter& painter, const FsmLiveState& state, const FsmLiveGeometry& geometry);
 
 /// The count badge of a node drawn in `node` (for hit tests and tests).

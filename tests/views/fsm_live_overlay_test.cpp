@@ -1,6 +1,7 @@
 // The live overlay on the PFSM canvas, as a user sees it: a halo that widens with a state's share of
 // the swarm, a count badge, a flash on every edge of a pair just taken (both of two parallel edges,
-// none of the others), a ring on the selected robot's state, nothing in an export.
+// none of the others) that leaves the edge labels readable, a ring on the selected robot's state,
+// nothing in an export.
 #include <QImage>
 #include <QPainter>
 #include <QtTest>
@@ -55,8 +56,18 @@ class FsmLiveOverlayTest : public QObject {
     }
     return differing;
   }
-  QColor on_edge(const QImage& image, int state, int edge, double percent) const {
-    return QColor(image.pixel(at(canvas_->edgePath(state, edge).pointAtPercent(percent))));
+  // how many of 17 points along the edge, 3 scene units beside its line (which is drawn over the
+  // glow), are flash-coloured; points under the label or a node's halo are not
+  int lit(const QImage& image, int state, int edge) const {
+    const QPainterPath path = canvas_->edgePath(state, edge);
+    int n = 0;
+    for (int k = 2; k <= 18; ++k) {
+      const double percent = k / 20.0;
+      const double a = qDegreesToRadians(path.angleAtPercent(percent));
+      const QPointF normal(std::sin(a), std::cos(a));  // y grows downwards in the scene
+      n += flash_coloured(QColor(image.pixel(at(path.pointAtPercent(percent) + 3.0 * normal))));
+    }
+    return n;
   }
 
  private slots:
@@ -117,16 +128,20 @@ class FsmLiveOverlayTest : public QObject {
     FsmLiveState s = counts({10, 10}, 20);
     canvas_->setLiveOverlay(s);
     QImage image = shot();
-    QVERIFY(!flash_coloured(on_edge(image, 1, 0, 0.3)));
+    QCOMPARE(lit(image, 1, 0), 0);
+    const QRgb plain_label_pixel = image.pixel(at(canvas_->edgePoint(1, 0)));
     s.flashes = {{1, 0, 1.0}};  // a robot went from state 1 to state 0
     canvas_->setLiveOverlay(s);
     image = shot();
-    QVERIFY2(flash_coloured(on_edge(image, 1, 0, 0.3)), qPrintable(on_edge(image, 1, 0, 0.3).name()));
-    QVERIFY2(flash_coloured(on_edge(image, 1, 1, 0.3)), "the parallel edge 1 → 0 lights too");
-    QVERIFY2(!flash_coloured(on_edge(image, 0, 0, 0.3)), "the edge 0 → 1 was not taken");
+    QVERIFY2(lit(image, 1, 0) >= 8, qPrintable(QString::number(lit(image, 1, 0))));
+    QVERIFY2(lit(image, 1, 1) >= 8, "the parallel edge 1 → 0 lights too");
+    QVERIFY2(lit(image, 0, 0) == 0, "the edge 0 → 1 was not taken");
+    // the labels stay on top (their boxes are nearly opaque): the middle of a label keeps its colour
+    const QColor label(image.pixel(at(canvas_->edgePoint(1, 0))));
+    QVERIFY2(near(label, QColor(plain_label_pixel), 30) && !flash_coloured(label), qPrintable(label.name()));
     s.flashes = {{1, 0, 0.0}};  // faded out
     canvas_->setLiveOverlay(s);
-    QVERIFY(!flash_coloured(on_edge(shot(), 1, 0, 0.3)));
+    QCOMPARE(lit(shot(), 1, 0), 0);
   }
 
   void theSelectedRobotsStateIsRinged() {
