@@ -8,6 +8,7 @@
 #include <QTimer>
 #include <chrono>
 #include <cstdio>
+#include <sys/resource.h>
 
 #include "app/arena_panel.h"
 #include "app/main_window.h"
@@ -22,6 +23,27 @@ namespace automode::studio {
 namespace {
 
 /// Runs the event loop for `ms` of wall time (the benchmark, not a test).
+/// CPU time of the calling thread so far, in ms
+double thread_cpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_THREAD, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
+}
+
+/// plays `seed` at max on `playback` until its last tick; wall ms until the event loop returned
+double play_to_end(PlaybackController& playback, const std::shared_ptr<const World>& world,
+                   const std::shared_ptr<const Design>& design, uint64_t seed) {
+  if (!playback.load(world, design, seed)) return -1;
+  const auto start = std::chrono::steady_clock::now();
+  {  // the event loop sleeps until the run's end arrives, as the studio's does
+    QEventLoop loop;
+    QObject::connect(&playback, &PlaybackController::runFinished, &loop, &QEventLoop::quit);
+    playback.play();
+    loop.exec();
+  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
 void run_event_loop_for(int ms) {
   QEventLoop loop;
   QTimer::singleShot(ms, &loop, &QEventLoop::quit);
@@ -47,24 +69,38 @@ int run_playback_benchmark(MainWindow& window, int runs) {
   PlaybackController* playback = arena->playback();
   arena->speedChoice()->setCurrentIndex(arena->speedChoice()->count() - 1);  // max
   playback->setVisualisation(false);
-  double headless_ms = 0, gui_ms = 0, gui_sim_ms = 0;
+  // a controller of its own, seen by no view: what the run thread costs without the window
+  PlaybackController bare;
+  bare.setSpeed(PlaybackController::kMaxSpeed);
+  bare.setVisualisation(false);
+  double headless_ms = 0, gui_ms = 0, gui_sim_ms = 0, gui_thread_ms = 0, bare_ms = 0;
   int mismatches = 0;
   for (int k = 1; k <= runs; ++k) {
-    auto r = evaluate_run(*world, *design, static_cast<uint64_t>(k));
-    if (!r) return 2;
-    headless_ms += r->cpu_ms;
-    // the studio: the arena panel's own controller, its frame timer and event loop running
-    if (!playback->load(world, design, static_cast<uint64_t>(k))) return 2;
-    const auto start = std::chrono::steady_clock::now();
-    {  // the event loop sleeps until the run's end arrives, as the studio's does
-      QEventLoop loop;
-      QObject::connect(playback, &PlaybackController::runFinished, &loop, &QEventLoop::quit);
-      playback->play();
-      loop.exec();
-    }
-    gui_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    gui_sim_ms += 1000 * playback->lastPlaySeconds();
-    if (playback->finalScore() != r->score) ++mismatches;
+    // the order alternates seed by seed too: the run right after another kind of run is slower
+    // (caches, the scheduler), and that must hit each kind alike
+    Expected<EvaluationResult> r = Error{"not run"};
+    auto headless = [&] {
+      r = evaluate_run(*world, *design, static_cast<uint64_t>(k));
+      if (r) headless_ms += r->cpu_ms;
+      return r.ok();
+    };
+    auto bare_run = [&] {
+      if (play_to_end(bare, world, design, static_cast<uint64_t>(k)) < 0) return false;
+      bare_ms += 1000 * bare.lastPlaySeconds();
+      return true;
+    };
+    auto studio = [&] {  // the arena panel's own controller, its frame timer and event loop running
+      const double gui_cpu_before = thread_cpu_ms();
+      const double wall = play_to_end(*playback, world, design, static_cast<uint64_t>(k));
+      if (wall < 0) return false;
+      gui_thread_ms += thread_cpu_ms() - gui_cpu_before;
+      gui_ms += wall;
+      gui_sim_ms += 1000 * playback->lastPlaySeconds();
+      return true;
+    };
+    const bool ok = k % 2 ? headless() && bare_run() && studio() : studio() && bare_run() && headless();
+    if (!ok) return 2;
+    if (playback->finalScore() != r->score || bare.finalScore() != r->score) ++mismatches;
   }
   const double headless_per = headless_ms / runs, gui_per = gui_ms / runs;
   const double seconds = world->task.duration_s;
@@ -76,6 +112,10 @@ int run_playback_benchmark(MainWindow& window, int runs) {
   std::printf("studio, max, vis off, play to last tick: %.2f ms per evaluation (%.1f %% of headless); the rest is the\n"
               "  end of the run on the GUI thread (final plot, status, session record) before the event loop returns\n",
               sim_per, 100 * headless_per / sim_per);
+  std::printf("studio, GUI thread CPU during each of those runs (load, frames, end of run): %.2f ms\n",
+              gui_thread_ms / runs);
+  std::printf("a bare PlaybackController (no view), max, play to last tick: %.2f ms per evaluation (%.1f %% of headless)\n",
+              bare_ms / runs, 100 * headless_per / (bare_ms / runs));
   std::printf("scores equal to headless: %d of %d\n", runs - mismatches, runs);
 
   // 1x with visualisation: snapshots shown per second of wall time
