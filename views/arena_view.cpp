@@ -52,6 +52,7 @@ void ArenaView::setSelectedRobot(int robot) {
   if (follow_) centreOnSelected();
   update();
   emit robotSelected(selected_);
+  if (selected_ < 0) setFollowSelected(false);  // nothing to follow
 }
 
 int ArenaView::robotAt(QPointF pixel) const { return snapshot_ ? robot_at(transform_, *snapshot_, pixel) : -1; }
@@ -152,6 +153,7 @@ void ArenaView::wheelEvent(QWheelEvent* event) {
   if (steps == 0) return event->ignore();
   syncTransform();
   transform_.zoomAround(event->position(), std::pow(1.2, steps));
+  if (follow_) centreOnSelected();  // the followed robot stays in the middle, paused or not
   event->accept();
   update();
   emit viewChanged();

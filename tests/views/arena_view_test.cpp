@@ -178,6 +178,12 @@ class ArenaViewTest : public QObject {
     QVERIFY(offset(0.3, 0.5) < 1e-6);
     v.setSnapshot(snapshot_at(2, 0.6));
     QVERIFY(offset(0.6, 0.5) < 1e-6);
+    // zooming with the wheel (off the robot) keeps it in the middle
+    QWheelEvent wheel(QPointF(50, 50), v.mapToGlobal(QPointF(50, 50)), QPoint(), QPoint(0, 240), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(&v, &wheel);
+    QVERIFY(v.transform().zoom() > 1.3);
+    QVERIFY(offset(0.6, 0.5) < 1e-6);
     send_mouse(v, QEvent::MouseButtonPress, {100, 100}, Qt::LeftButton, Qt::LeftButton);
     send_mouse(v, QEvent::MouseMove, {150, 100}, Qt::NoButton, Qt::LeftButton);
     send_mouse(v, QEvent::MouseButtonRelease, {150, 100}, Qt::LeftButton, Qt::NoButton);
@@ -188,6 +194,9 @@ class ArenaViewTest : public QObject {
     v.setSnapshot(snapshot_at(3, -0.4));
     QCOMPARE(v.transform().pan(), pan);  // no longer followed
     QVERIFY(offset(-0.4, 0.5) > 20);
+    v.setFollowSelected(true);
+    v.setSelectedRobot(-1);  // nothing selected: nothing followed
+    QVERIFY(!v.followSelected());
   }
 
   void overlaysRoundTrip() {
