@@ -24,8 +24,13 @@ class Checker {
  public:
   explicit Checker(std::vector<FsmIssue>& issues) : issues_(issues) {}
 
-  void error(std::string message) { issues_.push_back({true, std::move(message)}); }
-  void warning(std::string message) { issues_.push_back({false, std::move(message)}); }
+  void error(std::string message) { issues_.push_back({true, std::move(message), state_, edge_}); }
+  void warning(std::string message) { issues_.push_back({false, std::move(message), state_, edge_}); }
+  /// where the next findings are
+  void at(int state, int edge = -1) {
+    state_ = state;
+    edge_ = edge;
+  }
 
   // params of one module: expressible keys, duplicates, relevance, design space, required ones
   void params(const std::string& where, const ModuleSpec* module, const ModuleParams& params,
@@ -69,6 +74,7 @@ class Checker {
 
  private:
   std::vector<FsmIssue>& issues_;
+  int state_ = -1, edge_ = -1;
 };
 
 }  // namespace
@@ -82,6 +88,7 @@ std::vector<FsmIssue> validate_fsm(const Pfsm& fsm, int max_states, int max_edge
 
   for (int i = 0; i < k; ++i) {
     const PfsmState& state = fsm.states[i];
+    check.at(i);
     std::string where = "state " + std::to_string(i);
     const ModuleSpec* behaviour = find_behaviour(state.behaviour);
     if (!behaviour)
@@ -97,6 +104,7 @@ std::vector<FsmIssue> validate_fsm(const Pfsm& fsm, int max_states, int max_edge
 
     for (int j = 0; j < t; ++j) {
       const PfsmEdge& edge = state.edges[j];
+      check.at(i, j);
       std::string at = "edge " + std::to_string(i) + "x" + std::to_string(j);
       if (edge.target == i)
         check.error(at + ": self-loop to state " + std::to_string(i) + " (the FSM string cannot express it)");
@@ -110,7 +118,33 @@ std::vector<FsmIssue> validate_fsm(const Pfsm& fsm, int max_states, int max_edge
         at += " (" + std::string(condition->label) + ")";
       check.params(at, condition, edge.params, {"p", "w"});
     }
+    check.at(i);
   }
+  return issues;
+}
+
+std::vector<FsmIssue> fsm_problems(const Pfsm& fsm, int max_states, int max_edges) {
+  const int k = static_cast<int>(fsm.states.size());
+  if (k == 0)  // validate_fsm's "0 states", said as what it means to a designer
+    return {{true, "no initial state: the FSM has no state (expected 1.." + std::to_string(max_states) + ")", -1, -1}};
+  std::vector<FsmIssue> issues = validate_fsm(fsm, max_states, max_edges);
+  // a walk along the transitions from the initial state
+  std::vector<bool> reached(static_cast<size_t>(k), false);
+  std::vector<int> stack{0};
+  reached[0] = true;
+  while (!stack.empty()) {
+    const int s = stack.back();
+    stack.pop_back();
+    for (const PfsmEdge& e : fsm.states[static_cast<size_t>(s)].edges)
+      if (e.target >= 0 && e.target < k && !reached[static_cast<size_t>(e.target)]) {
+        reached[static_cast<size_t>(e.target)] = true;
+        stack.push_back(e.target);
+      }
+  }
+  for (int i = 0; i < k; ++i)
+    if (!reached[static_cast<size_t>(i)])
+      issues.push_back({false, "state " + std::to_string(i) + ": unreachable (no transition path from state 0 leads to it)",
+                        i, -1});
   return issues;
 }
 
