@@ -299,7 +299,7 @@ void ArenaPanel::onFrame() {
   const bool smooth = playback_.playing() && tick_wall_ms > frames_->interval() && !previous_.robots.empty() &&
                       previous_.tick + 1 == current_.tick;
   if (smooth) {
-    if (fresh) showTick(previous_);  // the picture is one tick behind the run
+    if (fresh && previous_.tick != shown_tick_) showTick(previous_);  // the picture is one tick behind the run
     view_->setSnapshot(views::interpolate_snapshots(previous_, current_, since_current_.elapsed() / tick_wall_ms));
     ++frames_shown_;
   } else if (fresh || (current_.tick > shown_tick_ && !current_.robots.empty())) {
