@@ -1,6 +1,7 @@
 #include "app/playback_benchmark.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QImage>
@@ -15,6 +16,7 @@
 #include "app/task_panel.h"
 #include "simulation/evaluation.h"
 #include "views/arena_view.h"
+#include "views/series_plot.h"
 #include "views/fsm_canvas.h"
 #include "views/fsm_editor.h"
 
@@ -117,6 +119,16 @@ int run_playback_benchmark(MainWindow& window, int runs) {
   std::printf("a bare PlaybackController (no view), max, play to last tick: %.2f ms per evaluation (%.1f %% of headless)\n",
               bare_ms / runs, 100 * headless_per / (bare_ms / runs));
   std::printf("scores equal to headless: %d of %d\n", runs - mismatches, runs);
+
+  // after a run at max with visualisation off: the F plot recomputed from the history (one F per pixel column)
+  {
+    if (play_to_end(*playback, world, design, 1) < 0) return 2;
+    QElapsedTimer refill;
+    refill.start();
+    while (arena->plotRefilling()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
+    std::printf("F plot recomputed after the run (%d px wide): %lld ms on the GUI thread, in slices\n",
+                arena->plot()->width(), static_cast<long long>(refill.elapsed()));
+  }
 
   // 1x with visualisation: snapshots shown per second of wall time
   playback->setVisualisation(true);
