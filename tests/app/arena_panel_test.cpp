@@ -11,9 +11,8 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QAbstractSpinBox>
 #include <QSpinBox>
-#include <QSplitter>
-#include <QMainWindow>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -292,6 +291,42 @@ class ArenaPanelTest : public QObject {
     seed->setFocus();
     QTest::keyClick(seed, Qt::Key_Space);
     QVERIFY(!f.panel->playback()->playing());
+  }
+
+  void spacePlaysFromAnyDockOfTheMainWindow() {  // B5, in the studio's own window
+    QTemporaryDir autosave;
+    QSettings("AutoMoDe", "Studio").clear();
+    MainWindow w(nullptr, autosave.path());
+    QVERIFY(w.loadTask("aac"));
+    QVERIFY(w.loadDesign(QString::fromStdString(kFig2Fsm)));
+    w.resize(1280, 800);
+    w.show();
+    QApplication::setActiveWindow(&w);
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    PlaybackController* playback = w.arena()->playback();
+    int pressed = 0;
+    for (QAbstractButton* b : w.findChildren<QAbstractButton*>()) {
+      if (!b->isVisible() || !b->isEnabled() || w.arena()->isAncestorOf(b) || b->focusPolicy() == Qt::NoFocus) continue;
+      b->setFocus();
+      if (QApplication::focusWidget() != b) continue;
+      QSignalSpy clicked(b, &QAbstractButton::clicked);
+      QTest::keyClick(b, Qt::Key_Space);
+      QVERIFY2(playback->playing(), qPrintable(b->text()));
+      QTest::keyClick(b, Qt::Key_Space);
+      QVERIFY2(!playback->playing(), qPrintable(b->text()));
+      QCOMPARE(clicked.count(), 0);  // the button never took the key
+      if (++pressed == 4) break;
+    }
+    QVERIFY(pressed >= 2);
+    int typed = 0;
+    for (QAbstractSpinBox* box : w.findChildren<QAbstractSpinBox*>()) {
+      if (!box->isVisible() || !box->isEnabled()) continue;
+      box->setFocus();
+      QTest::keyClick(box, Qt::Key_Space);
+      QVERIFY2(!playback->playing(), qPrintable(box->objectName()));
+      ++typed;
+    }
+    QVERIFY(typed >= 1);
   }
 
   void thePlaybackActionsCarryTheirShortcuts() {  // B5
