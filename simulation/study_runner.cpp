@@ -1,5 +1,6 @@
 #include "simulation/study_runner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <ctime>
@@ -146,6 +147,33 @@ Expected<DesignJob> open_design(const std::string& dir, const DesignSettings& ex
   return job;
 }
 
+// thrown out of a design's runs once the study is cancelled: the design unwinds without design.json
+struct DesignStopped {};
+
+// hands the batch to `inner` a few runs per thread at a time, so a cancel waits for one chunk
+class StoppableEvaluator final : public RunEvaluator {
+ public:
+  StoppableEvaluator(RunEvaluator& inner, const std::atomic<bool>& cancel, size_t chunk)
+      : inner_(inner), cancel_(cancel), chunk_(std::max<size_t>(1, chunk)) {}
+  using RunEvaluator::run;
+  std::vector<RunOutcome> run(std::span<const RunRequest> batch, const RunDone& on_done) override {
+    std::vector<RunOutcome> out;
+    out.reserve(batch.size());
+    for (size_t at = 0; at < batch.size(); at += chunk_) {
+      if (cancel_) throw DesignStopped{};
+      auto done = inner_.run(batch.subspan(at, std::min(chunk_, batch.size() - at)),
+                             on_done ? RunDone([&](size_t k, const RunOutcome& o) { on_done(at + k, o); }) : RunDone());
+      for (auto& o : done) out.push_back(std::move(o));
+    }
+    return out;
+  }
+
+ private:
+  RunEvaluator& inner_;
+  const std::atomic<bool>& cancel_;
+  size_t chunk_;
+};
+
 class Runner {
  public:
   Runner(const LoadedStudy& s, std::string dir, const StudyRunOptions& o) : s_(s), dir_(std::move(dir)), o_(o) {}
@@ -158,12 +186,15 @@ class Runner {
 
     auto designs = design_phase(log);
     if (!designs) return designs.error();
+    if (summary_.cancelled) return summary_;
     auto runs = assessment_phase(log, *designs);
     if (!runs) return runs.error();
     return summary_;
   }
 
  private:
+  bool cancelled() const { return o_.cancel && *o_.cancel; }
+
   void report(const StudyProgress& p) {
     if (o_.progress) o_.progress(p);
   }
@@ -186,9 +217,22 @@ class Runner {
         auto job = open_design(ddir, design_settings(st, m, t));
         if (!job) return job.error();
         if (!job->finished()) {
+          if (cancelled()) {
+            summary_.cancelled = true;
+            return rows;
+          }
           log.event({{"event", "design_start"}, {"method", m.name}, {"task", t.key}, {"dir", "designs/" + name}});
           ThreadedRunEvaluator threads(*worlds_.at(t.key), std::max(1, o_.jobs));
-          auto result = job->run(threads, [&](const DesignProgress& p) { report({"design", done, summary_.designs_total, label, &p}); });
+          static const std::atomic<bool> never{false};
+          StoppableEvaluator stoppable(threads, o_.cancel ? *o_.cancel : never, static_cast<size_t>(2 * std::max(1, o_.jobs)));
+          Expected<DesignResult> result = Error{""};
+          try {
+            result = job->run(stoppable, [&](const DesignProgress& p) { report({"design", done, summary_.designs_total, label, &p}); });
+          } catch (const DesignStopped&) {
+            log.event({{"event", "design_cancelled"}, {"method", m.name}, {"task", t.key}});
+            summary_.cancelled = true;
+            return rows;
+          }
           if (!result) return result.error();
           ++summary_.designs_made;
           log.event({{"event", "design_end"}, {"method", m.name}, {"task", t.key}, {"runs", result->runs_used},
@@ -275,7 +319,7 @@ class Runner {
     size_t written = 0;
     std::optional<Error> failure;
     auto worker = [&] {
-      for (size_t k = next++; k < pending.size() && !stop; k = next++) {
+      for (size_t k = next++; k < pending.size() && !stop && !cancelled(); k = next++) {
         const ScheduledRun& r = *pending[k];
         const Design& d = designs.at({r.method, r.task});
         const World& w = *worlds_.at(r.task);
@@ -330,8 +374,9 @@ class Runner {
     for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
+    summary_.cancelled = cancelled() && written < pending.size();
     log.event({{"event", failure ? "assessment_failed" : "assessment_end"}, {"recorded", summary_.runs_recorded},
-               {"complete", summary_.complete()}});
+               {"complete", summary_.complete()}, {"cancelled", summary_.cancelled}});
     if (failure) return *failure;
     return true;
   }

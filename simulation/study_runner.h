@@ -6,6 +6,7 @@
 ///  assessment phase — the runs of DIR/schedule.csv in order, simulation or pseudo-reality,
 ///    each appended to DIR/runs.csv (fsync'ed) as soon as it and every run before it finished,
 ///    so the record is the same whatever the number of threads and after any kill and resume.
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct StudyRunOptions {
   long max_runs = -1;
   /// called from the running thread(s), one call at a time
   std::function<void(const StudyProgress&)> progress;
+  /// when set (by another thread), stop after the runs in flight: a design in progress stays
+  /// resumable, runs.csv keeps its prefix; the summary says cancelled
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct StudyRunSummary {
@@ -39,7 +43,8 @@ struct StudyRunSummary {
   int runs_total = 0;        ///< runs the study simulates (tracking-log runs excluded)
   int runs_before = 0;       ///< already in runs.csv when this session started
   int runs_recorded = 0;     ///< recorded in this session
-  bool complete() const { return runs_before + runs_recorded == runs_total; }
+  bool cancelled = false;    ///< options.cancel stopped the session before its end
+  bool complete() const { return !cancelled && runs_before + runs_recorded == runs_total; }
 };
 
 /// Starts the study in `dir` (created; it must not exist or be empty) or continues it if `dir`
