@@ -13,6 +13,7 @@
 #include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -69,7 +70,9 @@ QStringList state_labels(const Design& design) {
 MainWindow::MainWindow(QWidget* parent, const QString& autosave_root)
     : QMainWindow(parent), autosaver_(std::make_unique<Autosaver>(autosave_root)) {
   prompt_ = [this](const QString& action, const QString& what) { return ask_unsaved_changes(this, action, what); };
-  resize(1400, 900);
+  // 1400×900, or the screen's available area on a smaller (laptop) screen
+  const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1400, 900);
+  resize(std::min(1400, avail.width()), std::min(900, avail.height()));
   editor_ = new views::FsmEditor;
   arena_ = new ArenaPanel;
   split_ = new QSplitter(Qt::Horizontal);
