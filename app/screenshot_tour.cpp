@@ -5,6 +5,8 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QElapsedTimer>
+#include <QListWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QTemporaryDir>
@@ -20,6 +22,8 @@
 #include "app/main_window.h"
 #include "app/protocol_panel.h"
 #include "app/session_panel.h"
+#include "app/study_job_runner.h"
+#include "app/tour_study.h"
 #include "app/task_panel.h"
 #include "app/test_panel.h"
 #include "views/arena_view.h"
@@ -86,14 +90,39 @@ class Tour : public QObject {
         [this] { return save(&window_, "session.png"); },
         [this] {
           raise("protocolDock");
-          // the reduced Study B: its run directory with the report when there is one, else the file
+          // a fresh clone has no finished study: the tour runs a small one from the window, through
+          // the engine of `automode study run`, and shows it analysed
           ProtocolPanel* p = window_.protocol();
-          if (!(QFileInfo::exists("runs/study-b-reduced/study.json") && p->openDirectory("runs/study-b-reduced") &&
-                p->analyze()))
-            p->openStudy("resources/studies/study-b-reduced.json");
+          QString error;
+          const QString file = write_tour_study(scratch_.path(), QStringLiteral("resources"), &error);
+          study_clock_.start();
+          connect(p, &ProtocolPanel::studyEnded, this, [this](bool complete) {
+            study_done_ = true;
+            std::printf("screenshots: the tour's study took %.1f s (%s)\n", static_cast<double>(study_clock_.elapsed()) / 1000.0,
+                        complete ? "complete" : "incomplete");
+            if (!complete) failed_ = true;
+          });
+          connect(&p->studyRunner(), &StudyJobRunner::progress, this, [this](const StudyJobProgress& g) {
+            designs_started_ = designs_started_ || (g.phase == "design" && g.done >= 2 && g.has_design);
+          });
+          if (file.isEmpty() || !p->openStudy(file, &error) || !p->runStudy(scratch_.filePath("tour-study"), &error)) {
+            std::fprintf(stderr, "screenshots: the tour's study: %s\n", qPrintable(error));
+            failed_ = true;
+            study_done_ = true;
+          }
           return true;
         },
-        [this] { return save(&window_, "protocol.png"); },
+        [this] { return designs_started_ || study_done_; },
+        [this] { return save(&window_, "protocol-running.png"); },
+        [this] { return study_done_; },
+        [this] {
+          // the report's first boxplot panel beside the tables
+          QListWidget* plots = window_.protocol()->plotList();
+          const auto found = plots->findItems("boxplots-", Qt::MatchStartsWith);
+          if (!found.isEmpty()) plots->setCurrentItem(found.front());
+          QApplication::processEvents();
+          return save(&window_, "protocol.png");
+        },
         [this] {
           // the U-Human loop on the example controller, built in a scratch copy
           raise("controllerDock");
@@ -151,6 +180,8 @@ class Tour : public QObject {
   std::vector<std::function<bool()>> steps_;
   size_t next_ = 0;
   bool has_best_ = false;
+  bool designs_started_ = false, study_done_ = false;  // the protocol part's study
+  QElapsedTimer study_clock_;
   bool built_ = false, built_ok_ = false;
   int saved_ = 0;
   bool failed_ = false;
