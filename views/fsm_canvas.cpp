@@ -1,6 +1,11 @@
 #include "views/fsm_canvas.h"
 
 #include <QApplication>
+#include <QClipboard>
+#include <QContextMenuEvent>
+#include <QCursor>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFontMetricsF>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsLineItem>
@@ -10,18 +15,26 @@
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
 #include <QKeyEvent>
+#include <QMenu>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QPainterPathStroker>
+#include <QScrollBar>
 #include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/modules/module_registry.h"
+#include "views/fsm_clipboard.h"
 #include "views/fsm_defaults.h"
 #include "views/fsm_document.h"
 #include "views/fsm_edge_geometry.h"
 #include "views/fsm_labels.h"
+#include "views/fsm_layout.h"
+#include "views/fsm_node_size.h"
+#include "views/fsm_palette.h"
 #include "views/state_colours.h"
 
 namespace automode::views {
@@ -32,10 +45,8 @@ namespace {
 constexpr int kKindKey = 0, kStateKey = 1, kEdgeKey = 2;
 constexpr int kNodeKind = 1, kEdgeKind = 2;
 
-constexpr double kMinNodeWidth = 110;
-constexpr double kNodePadding = 28;
-constexpr double kInitialRing = 5;  // the initial state's second ellipse, as DOT's doublecircle
 constexpr double kFreeSpacing = 220;
+const QPointF kDuplicateOffset(40, 90);  // below and a little right of the original: clear of its node
 const QColor kEdgeColour(70, 70, 70);
 const QColor kSelectionColour(0, 0, 0);
 
@@ -72,20 +83,34 @@ QGraphicsSimpleTextItem* centred_text(const QString& text, const QFont& font, co
   return item;
 }
 
+QRectF bounds_of(const QVector<QPointF>& points) {
+  QRectF r;
+  for (const QPointF& p : points) r = r.isNull() ? QRectF(p, QSizeF(0, 0)) : r.united(QRectF(p, QSizeF(0, 0)));
+  return r;
+}
+
 }  // namespace
 
 FsmCanvas::FsmCanvas(FsmDocument* document, QWidget* parent)
     : QGraphicsView(parent), document_(document), current_condition_(default_condition()) {
   setScene(new QGraphicsScene(this));
   setRenderHint(QPainter::Antialiasing);
-  setContextMenuPolicy(Qt::PreventContextMenu);  // the right button draws transitions
+  // the right button also draws transitions: a menu opens on a right click that did not drag
+  // (mouseReleaseEvent), and from the keyboard's menu key (contextMenuEvent)
+  setContextMenuPolicy(Qt::DefaultContextMenu);
   setFocusPolicy(Qt::StrongFocus);
   setDragMode(QGraphicsView::NoDrag);
+  setAcceptDrops(true);
+  viewport()->setAcceptDrops(true);  // a behaviour dragged from the palette
+  setTransformationAnchor(QGraphicsView::AnchorViewCenter);
+  setResizeAnchor(QGraphicsView::AnchorViewCenter);  // a pane resized keeps the middle of the view
   setSceneRect(QRectF(-150, -150, 700, 450));
-  setToolTip(tr("Double-click: add a state · drag: move · Shift- or right-drag between states: add a "
-                "transition · Delete: remove the selection"));
+  setToolTip(tr("Double-click or drop a behaviour from the palette: add a state · drag: move · Shift- or right-drag "
+                "between states: add a transition · right-click: menu · drag empty canvas or middle-drag: pan · "
+                "Ctrl+wheel: zoom · Ctrl+click: select several · Delete: remove the selection"));
   connect(document_, &FsmDocument::changed, this, &FsmCanvas::documentChanged);
   rebuild();
+  updateSceneRect();
 }
 
 QPointF FsmCanvas::nodeCentre(int state) const {
@@ -100,6 +125,11 @@ QSizeF FsmCanvas::nodeSize(int state) const {
 QPointF FsmCanvas::edgePoint(int state, int edge) const {
   if (state < 0 || state >= edge_points_.size() || edge < 0 || edge >= edge_points_[state].size()) return {};
   return edge_points_[state][edge];
+}
+
+QRectF FsmCanvas::edgeLabelRect(int state, int edge) const {
+  if (state < 0 || state >= edge_labels_.size() || edge < 0 || edge >= edge_labels_[state].size()) return {};
+  return edge_labels_[state][edge];
 }
 
 QRectF FsmCanvas::graphRect() const { return scene()->itemsBoundingRect().adjusted(-16, -16, 16, 16); }
@@ -120,37 +150,40 @@ void FsmCanvas::rebuild() {
   rubber_ = nullptr;
   const Pfsm& fsm = document_->fsm();
   const int n = static_cast<int>(fsm.states.size());
-  const QFontMetricsF metrics(font());
-  QFont small = font();
-  small.setPointSizeF(std::max(6.0, font().pointSizeF() * 0.85));
-  const QFontMetricsF small_metrics(small);
-
   node_sizes_.clear();
-  for (int i = 0; i < n; ++i) {
-    const QString params = params_text(find_behaviour(fsm.states[i].behaviour), fsm.states[i].params);
-    const double w = std::max({kMinNodeWidth, metrics.horizontalAdvance(state_label(fsm, i)) + kNodePadding,
-                               small_metrics.horizontalAdvance(params) + kNodePadding});
-    QSizeF size(w, params.isEmpty() ? 44 : 58);
-    node_sizes_.push_back(size);
-  }
+  for (int i = 0; i < n; ++i) node_sizes_.push_back(state_node_size(fsm, i, font()));  // as Graphviz lays them out
 
   const auto bends = edge_bends(fsm);
   edge_points_ = QVector<QVector<QPointF>>(n);
+  edge_paths_ = QVector<QVector<QPainterPath>>(n);
+  edge_labels_ = QVector<QVector<QRectF>>(n);
   drawn_edges_.clear();
   for (int i = 0; i < n; ++i) {
     drawn_edges_.push_back(static_cast<int>(fsm.states[i].edges.size()));
     for (int j = 0; j < static_cast<int>(fsm.states[i].edges.size()); ++j) {
       const int target = fsm.states[i].edges[j].target;
       edge_points_[i].push_back(QPointF());
+      edge_paths_[i].push_back(QPainterPath());
+      edge_labels_[i].push_back(QRectF());
       if (target < 0 || target >= n) continue;
       addEdge(i, j, nodeCentre(i), nodeCentre(target), bends[i][j]);
     }
   }
   for (int i = 0; i < n; ++i) addNode(i, nodeCentre(i));
   drawn_states_ = n;
+}
 
-  if (drag_ == Drag::None && !exporting_)
-    setSceneRect(sceneRect().united(scene()->itemsBoundingRect().adjusted(-150, -150, 150, 150)));
+void FsmCanvas::updateSceneRect() {
+  if (drag_ != Drag::None || exporting_) return;  // a dragged node must not scroll the view under the mouse
+  // a viewport's worth of room beyond the graph on every side, in scene units at this zoom
+  const double z = std::max(zoom(), kMinZoom);
+  const double margin = std::max(viewport()->width(), viewport()->height()) / z;
+  QRectF graph = bounds_of(document_->positions()).adjusted(-150, -100, 150, 100);
+  graph = graph.united(scene()->itemsBoundingRect());
+  const QRectF wanted = graph.adjusted(-margin, -margin, margin, margin);
+  // the scroll bars' values are view coordinates, not offsets into the rectangle: while the old
+  // view lies inside the new rectangle (it does, with this margin) the view stays exactly put
+  if (wanted != sceneRect()) setSceneRect(wanted);
 }
 
 void FsmCanvas::addNode(int state, QPointF centre) {
@@ -158,7 +191,7 @@ void FsmCanvas::addNode(int state, QPointF centre) {
   const QSizeF size = node_sizes_[state];
   const QRectF rect(centre - QPointF(size.width() / 2, size.height() / 2), size);
   const QColor fill = state_colour(state);
-  const bool selected = !exporting_ && state == selected_state_ && selected_edge_ < 0;
+  const bool selected = !exporting_ && isSelected(state) && selected_edge_ < 0;
   QPen pen(selected ? kSelectionColour : fill.darker(160), selected ? 3 : 1.5);
   if (selected) pen.setStyle(Qt::DashLine);
 
@@ -174,29 +207,33 @@ void FsmCanvas::addNode(int state, QPointF centre) {
   }
   const QString params = params_text(find_behaviour(fsm.states[state].behaviour), fsm.states[state].params);
   const QColor ink = text_colour_on(fill);
-  QFont bold = font();
-  bold.setBold(state == 0);
-  const double label_y = params.isEmpty() ? 0 : -8;
-  centred_text(state_label(fsm, state), bold, ink, centre + QPointF(0, label_y), node);
-  if (!params.isEmpty()) {
-    QFont small = font();
-    small.setPointSizeF(std::max(6.0, font().pointSizeF() * 0.85));
-    centred_text(params, small, ink, centre + QPointF(0, 11), node);
-  }
+  const double label_y = params.isEmpty() ? 0 : -9;
+  // labels in scene units, so that what zoom does to them is known (kMinFitZoom)
+  centred_text(state_label(fsm, state), canvas_font(font(), kStateFontPixels, state == 0), ink,
+               centre + QPointF(0, label_y), node);
+  if (!params.isEmpty())
+    centred_text(params, canvas_font(font(), kDetailFontPixels), ink, centre + QPointF(0, 12), node);
 }
 
 void FsmCanvas::addEdge(int state, int edge, const QPointF& from, const QPointF& to, double bend) {
   const Pfsm& fsm = document_->fsm();
   const PfsmEdge& e = fsm.states[state].edges[edge];
   auto ring = [](int i, QSizeF s) { return i == 0 ? s + QSizeF(2 * kInitialRing, 2 * kInitialRing) : s; };
-  // the curve goes round the nodes it does not join
-  std::vector<NodeEllipse> others;
-  for (int k = 0; k < static_cast<int>(fsm.states.size()); ++k)
-    if (k != state && k != e.target) others.push_back({nodeCentre(k), ring(k, node_sizes_[k])});
-  const double routed = clear_bend(from, to, bend, others);
-  const EdgeShape shape =
-      edge_shape(from, ring(state, node_sizes_[state]), to, ring(e.target, node_sizes_[e.target]), routed);
+  const QSizeF from_size = ring(state, node_sizes_[state]), to_size = ring(e.target, node_sizes_[e.target]);
+  EdgeShape shape;
+  // Graphviz's route while both states are where it put them (not while one is dragged)
+  const bool dragged = drag_ == Drag::Move && drag_started_ && (drag_state_ == state || drag_state_ == e.target);
+  if (const EdgeRoute* route = document_->edgeRoute(state, edge); route && !dragged) {
+    shape = route_shape(*route);
+  } else {
+    // the curve goes round the nodes it does not join
+    std::vector<NodeEllipse> others;
+    for (int k = 0; k < static_cast<int>(fsm.states.size()); ++k)
+      if (k != state && k != e.target) others.push_back({nodeCentre(k), ring(k, node_sizes_[k])});
+    shape = edge_shape(from, from_size, to, to_size, clear_bend(from, to, bend, others));
+  }
   edge_points_[state][edge] = shape.label;
+  edge_paths_[state][edge] = shape.path;
   const bool selected = !exporting_ && state == selected_state_ && edge == selected_edge_;
   const QColor colour = selected ? kSelectionColour : kEdgeColour;
 
@@ -209,28 +246,66 @@ void FsmCanvas::addEdge(int state, int edge, const QPointF& from, const QPointF&
   arrow->setZValue(0);
   tag(arrow, kEdgeKind, state, edge);
 
-  const ModuleSpec* condition = find_condition(e.condition);
-  QString text = condition_label(e.condition);
-  if (const QString params = params_text(condition, e.params); !params.isEmpty()) text += "\n" + params;
-  QFont small = font();
-  small.setPointSizeF(std::max(6.0, font().pointSizeF() * 0.85));
-  auto* label = new QGraphicsSimpleTextItem(text);
-  label->setFont(small);
+  auto* label = new QGraphicsSimpleTextItem(edge_label_text(e));
+  label->setFont(canvas_font(font(), kDetailFontPixels));
   label->setBrush(QColor(30, 30, 30));
   const QRectF box = label->boundingRect().adjusted(-4, -2, 4, 2);
   auto* background = scene()->addRect(box, QPen(colour, selected ? 2 : 0.8), QColor(255, 255, 255, 235));
   label->setParentItem(background);
   background->setPos(shape.label - box.center());
   background->setZValue(1);
+  edge_labels_[state][edge] = background->sceneBoundingRect();
   tag(background, kEdgeKind, state, edge);
 }
 
+// ---- the live overlay (drawn by views/fsm_live_overlay.cpp)
+
+void FsmCanvas::setLiveOverlay(const FsmLiveState& state) {
+  if (state == live_) return;
+  live_ = state;
+  viewport()->update();
+}
+
+QPainterPath FsmCanvas::edgePath(int state, int edge) const {
+  if (state < 0 || state >= edge_paths_.size() || edge < 0 || edge >= edge_paths_[state].size()) return {};
+  return edge_paths_[state][edge];
+}
+
+void FsmCanvas::drawBackground(QPainter* painter, const QRectF& rect) {
+  QGraphicsView::drawBackground(painter, rect);
+  if (live_.active()) paint_fsm_live_underlay(*painter, live_, live_geometry(*this));
+}
+
+void FsmCanvas::drawForeground(QPainter* painter, const QRectF& rect) {
+  QGraphicsView::drawForeground(painter, rect);
+  if (live_.active()) paint_fsm_live_overlay(*painter, live_, live_geometry(*this));
+}
+
 // ---- selection
+
+bool FsmCanvas::isSelected(int state) const {
+  return state >= 0 && (state == selected_state_ || also_selected_.contains(state));
+}
+
+QVector<int> FsmCanvas::selectedStates() const {
+  if (selected_state_ < 0 || selected_edge_ >= 0) return {};
+  QVector<int> states = also_selected_;
+  states.push_back(selected_state_);
+  std::sort(states.begin(), states.end());
+  return states;
+}
+
+void FsmCanvas::emitSelection() {
+  if (selected_state_ < 0) emit selectionCleared();
+  else if (selected_edge_ >= 0) emit edgeSelected(selected_state_, selected_edge_);
+  else emit stateSelected(selected_state_);
+}
 
 void FsmCanvas::selectState(int state) {
   if (state < 0 || state >= document_->stateCount()) return clearSelection();
   selected_state_ = state;
   selected_edge_ = -1;
+  also_selected_.clear();
   rebuild();
   emit stateSelected(state);
 }
@@ -241,6 +316,7 @@ void FsmCanvas::selectEdge(int state, int edge) {
     return clearSelection();
   selected_state_ = state;
   selected_edge_ = edge;
+  also_selected_.clear();
   rebuild();
   emit edgeSelected(state, edge);
 }
@@ -248,15 +324,45 @@ void FsmCanvas::selectEdge(int state, int edge) {
 void FsmCanvas::clearSelection() {
   const bool had = selected_state_ >= 0;
   selected_state_ = selected_edge_ = -1;
+  also_selected_.clear();
   if (had) rebuild();
   emit selectionCleared();
+}
+
+void FsmCanvas::toggleState(int state) {
+  if (state < 0 || state >= document_->stateCount()) return;
+  if (selected_edge_ >= 0 || selected_state_ < 0) return selectState(state);
+  if (isSelected(state)) {
+    QVector<int> rest = selectedStates();
+    rest.removeAll(state);
+    selected_state_ = rest.isEmpty() ? -1 : rest.takeLast();
+    also_selected_ = rest;
+  } else {
+    also_selected_.push_back(selected_state_);
+    selected_state_ = state;
+  }
+  rebuild();
+  emitSelection();
+}
+
+void FsmCanvas::selectAll() {
+  const int n = document_->stateCount();
+  if (n == 0) return;
+  also_selected_.clear();
+  for (int i = 0; i < n - 1; ++i) also_selected_.push_back(i);
+  selected_state_ = n - 1;
+  selected_edge_ = -1;
+  rebuild();
+  emit stateSelected(selected_state_);
 }
 
 bool FsmCanvas::deleteSelection() {
   const int state = selected_state_, edge = selected_edge_;
   if (state < 0) return false;
+  const QVector<int> states = selectedStates();
   clearSelection();
-  return edge >= 0 ? document_->removeEdge(state, edge) : document_->removeState(state);
+  if (edge >= 0) return document_->removeEdge(state, edge);
+  return states.size() == 1 ? document_->removeState(state) : document_->removeStates(states);
 }
 
 void FsmCanvas::documentChanged() {
@@ -274,17 +380,94 @@ void FsmCanvas::documentChanged() {
   if (drag_ != Drag::None && (drag_state_ >= n)) cancelDrag();
   if (stale) {
     selected_state_ = selected_edge_ = -1;
+    also_selected_.clear();
     emit selectionCleared();
   }
   rebuild();
+  updateSceneRect();
 }
+
+// ---- clipboard
+
+bool FsmCanvas::copySelection() {
+  const QVector<int> states = selectedStates();
+  if (states.isEmpty()) {
+    emit message(tr("Copy: select one or more states first (Ctrl+click adds a state to the selection)"));
+    return false;
+  }
+  const FsmClip clip = copy_states(document_->fsm(), document_->positions(), states, document_->id());
+  QGuiApplication::clipboard()->setMimeData(clip_mime_data(clip));
+  return true;
+}
+
+bool FsmCanvas::pasteClip(const QMimeData* data, std::optional<QPointF> at, QPointF offset) {
+  QString error;
+  const std::optional<FsmClip> clip = read_clip(data, &error);
+  if (!clip) {
+    emit message(tr("Paste: %1").arg(error));
+    return false;
+  }
+  const bool same = !clip->source.isEmpty() && clip->source == document_->id();
+  if (at) {
+    offset = *at - bounds_of(clip->positions).center();
+  } else if (!same || offset.isNull()) {
+    // beside the graph: the group's left edge where freePosition would put a state
+    const QRectF group = bounds_of(clip->positions);
+    const QRectF graph = bounds_of(document_->positions());
+    offset = document_->stateCount() == 0 ? -group.topLeft()
+                                          : QPointF(freePosition().x(), graph.top()) - group.topLeft();
+  }
+  const int before = document_->stateCount();
+  const PastedStates pasted = paste_states(*clip, before, same, offset);
+  const QString what = pasted.states.size() == 1 ? tr("Paste a state") : tr("Paste %1 states").arg(pasted.states.size());
+  if (!document_->appendStates(pasted.states, pasted.positions, what)) return false;
+  // the copies become the selection
+  also_selected_.clear();
+  for (int i = before; i < document_->stateCount() - 1; ++i) also_selected_.push_back(i);
+  selected_state_ = document_->stateCount() - 1;
+  selected_edge_ = -1;
+  rebuild();
+  emit stateSelected(selected_state_);
+  if (pasted.dropped > 0)
+    emit message(tr("Paste: %n transition(s) to states that were not copied left out (they belong to another design)",
+                    nullptr, pasted.dropped));
+  return true;
+}
+
+bool FsmCanvas::paste(std::optional<QPointF> at) {
+  return pasteClip(QGuiApplication::clipboard()->mimeData(), at, QPointF());
+}
+
+bool FsmCanvas::pasteAtCursor() {
+  const QPoint cursor = viewport()->mapFromGlobal(QCursor::pos());
+  if (viewport()->rect().contains(cursor) && underMouse()) return paste(mapToScene(cursor));
+  return paste();
+}
+
+bool FsmCanvas::duplicateSelection() {
+  const QVector<int> states = selectedStates();
+  if (states.isEmpty()) {
+    emit message(tr("Duplicate: select one or more states first"));
+    return false;
+  }
+  // through a private QMimeData, not the clipboard: duplicating leaves what the user copied alone
+  const FsmClip clip = copy_states(document_->fsm(), document_->positions(), states, document_->id());
+  std::unique_ptr<QMimeData> data(clip_mime_data(clip));
+  return pasteClip(data.get(), std::nullopt, kDuplicateOffset);
+}
+
+// ---- view
 
 double FsmCanvas::zoom() const { return transform().m11(); }
 
 void FsmCanvas::setZoom(double zoom) {
-  zoom = std::clamp(zoom, 0.2, 3.0);
+  zoom = std::clamp(zoom, kMinZoom, kMaxZoom);
   setTransform(QTransform::fromScale(zoom, zoom));
+  updateSceneRect();
 }
+
+void FsmCanvas::zoomIn() { setZoom(zoom() * kZoomStep); }
+void FsmCanvas::zoomOut() { setZoom(zoom() / kZoomStep); }
 
 void FsmCanvas::fitGraph() {
   if (document_->stateCount() == 0) return;
@@ -294,7 +477,7 @@ void FsmCanvas::fitGraph() {
   const QRectF graph = graphRect();
   const QSizeF port = viewport()->size();
   const double fit = std::min(port.width() / graph.width(), port.height() / graph.height());
-  setZoom(std::min(1.0, fit));
+  setZoom(std::clamp(fit, kMinFitZoom, 1.0));
   centerOn(graph.center());
 }
 
@@ -317,9 +500,11 @@ FsmCanvas::Hit FsmCanvas::hitAt(const QPoint& view_pos) const {
 }
 
 void FsmCanvas::cancelDrag() {
+  const bool was_panning = drag_ == Drag::Pan;
   drag_ = Drag::None;
   drag_state_ = -1;
   drag_started_ = false;
+  if (was_panning) viewport()->unsetCursor();
   if (rubber_) {
     delete rubber_;
     rubber_ = nullptr;
@@ -329,13 +514,23 @@ void FsmCanvas::cancelDrag() {
 void FsmCanvas::mousePressEvent(QMouseEvent* event) {
   setFocus(Qt::MouseFocusReason);
   cancelDrag();
+  menu_pending_ = false;
   press_view_ = event->pos();
   press_scene_ = mapToScene(press_view_);
   const Hit hit = hitAt(press_view_);
   const bool left = event->button() == Qt::LeftButton, right = event->button() == Qt::RightButton;
+  const bool middle = event->button() == Qt::MiddleButton;
   const bool connect = right || (left && (event->modifiers() & Qt::ShiftModifier));
-  if (hit.state >= 0 && hit.edge < 0 && (left || right)) {
-    selectState(hit.state);
+  const bool toggle = left && (event->modifiers() & Qt::ControlModifier);
+  menu_pending_ = right;
+  if (middle || (left && hit.state < 0)) {
+    // pan; a left click that does not move clears the selection on release
+    drag_ = Drag::Pan;
+  } else if (toggle && hit.state >= 0 && hit.edge < 0) {
+    toggleState(hit.state);
+  } else if (hit.state >= 0 && hit.edge < 0 && (left || right)) {
+    // a right click on a state of a several-state selection keeps it for the menu
+    if (!(right && isSelected(hit.state) && selected_edge_ < 0)) selectState(hit.state);
     drag_state_ = hit.state;
     if (connect) {
       drag_ = Drag::Connect;
@@ -346,8 +541,6 @@ void FsmCanvas::mousePressEvent(QMouseEvent* event) {
     }
   } else if (hit.state >= 0 && (left || right)) {
     selectEdge(hit.state, hit.edge);
-  } else if (left) {
-    clearSelection();
   }
   event->accept();
 }
@@ -357,6 +550,15 @@ void FsmCanvas::mouseMoveEvent(QMouseEvent* event) {
   event->accept();
   if (!drag_started_ && (event->pos() - press_view_).manhattanLength() < QApplication::startDragDistance()) return;
   drag_started_ = true;
+  menu_pending_ = false;
+  if (drag_ == Drag::Pan) {
+    viewport()->setCursor(Qt::ClosedHandCursor);
+    const QPoint delta = event->pos() - press_view_;
+    press_view_ = event->pos();
+    horizontalScrollBar()->setValue(horizontalScrollBar()->value() - delta.x());
+    verticalScrollBar()->setValue(verticalScrollBar()->value() - delta.y());
+    return;
+  }
   const QPointF at = mapToScene(event->pos());
   if (drag_ == Drag::Move) {
     drag_position_ = at + drag_offset_;
@@ -371,7 +573,12 @@ void FsmCanvas::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void FsmCanvas::mouseReleaseEvent(QMouseEvent* event) {
-  if (drag_ == Drag::None) return QGraphicsView::mouseReleaseEvent(event);
+  const bool menu = menu_pending_ && event->button() == Qt::RightButton;
+  menu_pending_ = false;
+  if (drag_ == Drag::None) {
+    if (menu) return showContextMenu(event->pos());
+    return QGraphicsView::mouseReleaseEvent(event);
+  }
   event->accept();
   const Drag drag = drag_;
   const int from = drag_state_;
@@ -379,6 +586,11 @@ void FsmCanvas::mouseReleaseEvent(QMouseEvent* event) {
                        (event->pos() - press_view_).manhattanLength() >= QApplication::startDragDistance();
   const QPointF moved_to = mapToScene(event->pos()) + drag_offset_;
   cancelDrag();
+  if (drag == Drag::Pan) {
+    if (!started && event->button() == Qt::LeftButton) clearSelection();
+    updateSceneRect();
+    return;
+  }
   if (drag == Drag::Move) {
     // the whole drag is one undo step
     if (started) document_->moveState(from, moved_to);
@@ -386,7 +598,10 @@ void FsmCanvas::mouseReleaseEvent(QMouseEvent* event) {
     return;
   }
   rebuild();
-  if (!started) return;
+  if (!started) {
+    if (menu) showContextMenu(event->pos());
+    return;
+  }
   const Hit hit = hitAt(event->pos());
   if (hit.state < 0 || hit.edge >= 0) return;  // released on nothing: no transition
   if (document_->addEdge(from, hit.state, current_condition_))
@@ -401,9 +616,107 @@ void FsmCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
   if (document_->addState(current_behaviour_, mapToScene(event->pos()))) selectState(document_->stateCount() - 1);
 }
 
+void FsmCanvas::contextMenuEvent(QContextMenuEvent* event) {
+  event->accept();
+  if (event->reason() == QContextMenuEvent::Mouse) return;  // the right button's release opens it
+  // the menu key: at the selected node, else at the middle of the view
+  QPoint at = viewport()->rect().center();
+  if (selected_state_ >= 0 && selected_edge_ < 0) at = mapFromScene(document_->position(selected_state_));
+  else if (selected_state_ >= 0) at = mapFromScene(edgePoint(selected_state_, selected_edge_));
+  showContextMenu(at);
+}
+
+void FsmCanvas::showContextMenu(const QPoint& view_pos) {
+  std::unique_ptr<QMenu> menu(contextMenuAt(view_pos, this));
+  menu->exec(viewport()->mapToGlobal(view_pos));
+}
+
+QMenu* FsmCanvas::contextMenuAt(const QPoint& view_pos, QWidget* parent) {
+  auto* menu = new QMenu(parent);
+  const Hit hit = hitAt(view_pos);
+  const QPointF at = mapToScene(view_pos);
+  const Pfsm& fsm = document_->fsm();
+  if (hit.state < 0) {
+    for (const ModuleSpec& b : behaviours()) {
+      const int id = b.id;
+      QAction* add = menu->addAction(tr("Add %1 here").arg(qstr(b.label)), this, [this, id, at] {
+        if (document_->addState(id, at)) selectState(document_->stateCount() - 1);
+      });
+      add->setEnabled(document_->stateCount() < kMaxStates);
+    }
+    menu->addSeparator();
+    const QMimeData* data = QGuiApplication::clipboard()->mimeData();
+    menu->addAction(tr("Paste here"), this, [this, at] { paste(at); })
+        ->setEnabled(data && (data->hasFormat(kStatesMimeType) || data->hasText()));
+    menu->addAction(tr("Select all"), this, &FsmCanvas::selectAll)->setEnabled(document_->stateCount() > 0);
+    menu->addAction(tr("Fit to view"), this, &FsmCanvas::fitGraph)->setEnabled(document_->stateCount() > 0);
+    return menu;
+  }
+  if (hit.edge >= 0) {
+    const int s = hit.state, e = hit.edge;
+    if (selected_state_ != s || selected_edge_ != e) selectEdge(s, e);
+    QMenu* conditions_menu = menu->addMenu(tr("Condition"));
+    for (const ModuleSpec& c : conditions()) {
+      const int id = c.id;
+      QAction* a = conditions_menu->addAction(qstr(c.label), this, [this, s, e, id] { document_->setCondition(s, e, id); });
+      a->setCheckable(true);
+      a->setChecked(fsm.states[s].edges[e].condition == id);
+    }
+    menu->addSeparator();
+    menu->addAction(tr("Delete transition"), this, [this, s, e] {
+      clearSelection();
+      document_->removeEdge(s, e);
+    });
+    return menu;
+  }
+  const int s = hit.state;
+  if (!isSelected(s) || selected_edge_ >= 0) selectState(s);
+  const int count = static_cast<int>(selectedStates().size());
+  menu->addAction(tr("Make initial"), this, [this, s] {
+    if (document_->makeInitial(s)) selectState(0);
+  })->setEnabled(s != 0);
+  QMenu* targets = menu->addMenu(tr("Add transition to"));
+  for (int t = 0; t < static_cast<int>(fsm.states.size()); ++t) {
+    if (t == s) continue;  // no self-loops in the design space
+    targets->addAction(state_label(fsm, t), this, [this, s, t] {
+      if (document_->addEdge(s, t, current_condition_))
+        selectEdge(s, static_cast<int>(document_->fsm().states[s].edges.size()) - 1);
+    });
+  }
+  targets->setEnabled(!targets->isEmpty() && static_cast<int>(fsm.states[s].edges.size()) < kMaxEdges);
+  menu->addSeparator();
+  menu->addAction(count > 1 ? tr("Duplicate %1 states").arg(count) : tr("Duplicate"), this,
+                  &FsmCanvas::duplicateSelection);
+  menu->addAction(count > 1 ? tr("Copy %1 states").arg(count) : tr("Copy"), this, &FsmCanvas::copySelection);
+  menu->addAction(count > 1 ? tr("Delete %1 states").arg(count) : tr("Delete"), this, &FsmCanvas::deleteSelection);
+  return menu;
+}
+
+void FsmCanvas::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasFormat(kBehaviourMimeType)) event->acceptProposedAction();
+  else event->ignore();
+}
+
+void FsmCanvas::dragMoveEvent(QDragMoveEvent* event) {
+  if (event->mimeData()->hasFormat(kBehaviourMimeType)) event->acceptProposedAction();
+  else event->ignore();
+}
+
+void FsmCanvas::dropEvent(QDropEvent* event) {
+  if (!event->mimeData()->hasFormat(kBehaviourMimeType)) return event->ignore();
+  bool ok = false;
+  const int behaviour = event->mimeData()->data(kBehaviourMimeType).toInt(&ok);
+  if (!ok) return event->ignore();
+  event->acceptProposedAction();
+  // the state's centre where the behaviour was dropped
+  if (document_->addState(behaviour, mapToScene(event->position().toPoint())))
+    selectState(document_->stateCount() - 1);
+}
+
 void FsmCanvas::resizeEvent(QResizeEvent* event) {
-  QGraphicsView::resizeEvent(event);
-  if (fit_pending_ || !user_zoomed_) fitGraph();  // follow the window until the user zooms
+  QGraphicsView::resizeEvent(event);  // the resize anchor keeps the view's middle where it was
+  updateSceneRect();
+  if (fit_pending_) fitGraph();
 }
 
 void FsmCanvas::showEvent(QShowEvent* event) {
@@ -414,7 +727,6 @@ void FsmCanvas::showEvent(QShowEvent* event) {
 void FsmCanvas::wheelEvent(QWheelEvent* event) {
   if (!(event->modifiers() & Qt::ControlModifier)) return QGraphicsView::wheelEvent(event);
   setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
-  user_zoomed_ = true;
   setZoom(zoom() * std::pow(1.0015, event->angleDelta().y()));
   setTransformationAnchor(QGraphicsView::AnchorViewCenter);
   event->accept();
@@ -426,6 +738,9 @@ void FsmCanvas::keyPressEvent(QKeyEvent* event) {
   } else if (event->key() == Qt::Key_Escape) {
     cancelDrag();
     clearSelection();
+    return event->accept();
+  } else if (event->matches(QKeySequence::SelectAll)) {
+    selectAll();
     return event->accept();
   }
   QGraphicsView::keyPressEvent(event);

@@ -1,5 +1,6 @@
 #include "views/fsm_commands.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "core/modules/module_registry.h"
@@ -20,9 +21,17 @@ void remove_state(FsmSnapshot& snapshot, int state) {
   auto& states = snapshot.fsm.states;
   states.erase(states.begin() + state);
   if (state < snapshot.positions.size()) snapshot.positions.remove(state);
-  for (PfsmState& s : states) {
-    std::erase_if(s.edges, [state](const PfsmEdge& e) { return e.target == state; });
-    for (PfsmEdge& e : s.edges)
+  auto& routes = snapshot.routes;
+  if (state < routes.size()) routes.remove(state);
+  for (int i = 0; i < static_cast<int>(states.size()); ++i) {
+    auto& edges = states[i].edges;
+    // the routes follow their edges
+    for (int j = static_cast<int>(edges.size()) - 1; j >= 0; --j)
+      if (edges[j].target == state) {
+        edges.erase(edges.begin() + j);
+        if (i < routes.size() && j < routes[i].size()) routes[i].remove(j);
+      }
+    for (PfsmEdge& e : edges)
       if (e.target > state) --e.target;
   }
 }
@@ -33,6 +42,9 @@ void swap_states(FsmSnapshot& snapshot, int a, int b) {
   std::swap(states[a], states[b]);
   if (a < snapshot.positions.size() && b < snapshot.positions.size())
     std::swap(snapshot.positions[a], snapshot.positions[b]);
+  auto& routes = snapshot.routes;
+  if (std::max(a, b) >= routes.size()) routes.resize(std::max(a, b) + 1);
+  std::swap(routes[a], routes[b]);
   for (PfsmState& s : states)
     for (PfsmEdge& e : s.edges) {
       if (e.target == a) e.target = b;
@@ -162,12 +174,15 @@ RemoveEdgeCommand::RemoveEdgeCommand(FsmDocument* document, int state, int edge)
 void RemoveEdgeCommand::redo() {
   auto& edges = data().fsm.states[state_].edges;
   edges.erase(edges.begin() + edge_);
+  routes_before_ = data().routes;
+  if (state_ < data().routes.size() && edge_ < data().routes[state_].size()) data().routes[state_].remove(edge_);
   notify();
 }
 
 void RemoveEdgeCommand::undo() {
   auto& edges = data().fsm.states[state_].edges;
   edges.insert(edges.begin() + edge_, removed_);
+  data().routes = routes_before_;
   notify();
 }
 
@@ -227,16 +242,20 @@ void ReplaceFsmCommand::undo() {
   notify();
 }
 
-AutoLayoutCommand::AutoLayoutCommand(FsmDocument* document, QVector<QPointF> positions)
-    : FsmCommand(document, QObject::tr("Auto layout")), before_(data().positions), after_(std::move(positions)) {}
+AutoLayoutCommand::AutoLayoutCommand(FsmDocument* document, QVector<QPointF> positions,
+                                     QVector<QVector<EdgeRouteHint>> routes)
+    : FsmCommand(document, QObject::tr("Auto layout")), before_(data().positions), after_(std::move(positions)),
+      routes_before_(data().routes), routes_after_(std::move(routes)) {}
 
 void AutoLayoutCommand::redo() {
   data().positions = after_;
+  data().routes = routes_after_;
   notify();
 }
 
 void AutoLayoutCommand::undo() {
   data().positions = before_;
+  data().routes = routes_before_;
   notify();
 }
 

@@ -115,6 +115,7 @@ class RemoveEdgeCommand : public FsmCommand {
  private:
   int state_, edge_;
   PfsmEdge removed_;
+  QVector<QVector<EdgeRouteHint>> routes_before_;
 };
 
 class SetConditionCommand : public FsmCommand {
@@ -160,15 +161,16 @@ class ReplaceFsmCommand : public FsmCommand {
   FsmSnapshot before_, after_;
 };
 
-/// New positions for every state (automatic layout).
+/// New positions for every state and Graphviz's routes of the transitions (automatic layout).
 class AutoLayoutCommand : public FsmCommand {
  public:
-  AutoLayoutCommand(FsmDocument* document, QVector<QPointF> positions);
+  AutoLayoutCommand(FsmDocument* document, QVector<QPointF> positions, QVector<QVector<EdgeRouteHint>> routes);
   void redo() override;
   void undo() override;
 
  private:
   QVector<QPointF> before_, after_;
+  QVector<QVector<EdgeRouteHint>> routes_before_, routes_after_;
 };
 
 }  // namespace automode::views

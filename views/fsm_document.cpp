@@ -1,7 +1,9 @@
 #include "views/fsm_document.h"
 
 #include <QUndoStack>
+#include <QUuid>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -20,12 +22,54 @@ QString state_name(int i) { return QString("S%1").arg(i); }
 
 }  // namespace
 
-FsmDocument::FsmDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {}
+FsmDocument::FsmDocument(QObject* parent)
+    : QObject(parent), undo_(new QUndoStack(this)), id_(QUuid::createUuid().toString(QUuid::WithoutBraces)) {}
 
 FsmDocument::~FsmDocument() = default;
 
 QPointF FsmDocument::position(int state) const {
   return state >= 0 && state < data_.positions.size() ? data_.positions[state] : QPointF();
+}
+
+const EdgeRoute* FsmDocument::edgeRoute(int state, int edge) const {
+  if (state < 0 || state >= data_.routes.size() || edge < 0 || edge >= data_.routes[state].size()) return nullptr;
+  if (edge >= static_cast<int>(data_.fsm.states[state].edges.size())) return nullptr;
+  const EdgeRouteHint& hint = data_.routes[state][edge];
+  const int target = data_.fsm.states[state].edges[edge].target;
+  if (hint.route.curve.isEmpty() || target < 0 || target >= stateCount()) return nullptr;
+  if (hint.from != data_.positions[state] || hint.to != data_.positions[target]) return nullptr;
+  return &hint.route;
+}
+
+namespace {
+
+QVector<QVector<EdgeRouteHint>> hints_of(const FsmLayout& layout, const Pfsm& fsm) {
+  QVector<QVector<EdgeRouteHint>> hints;
+  for (int i = 0; i < layout.routes.size() && i < static_cast<int>(fsm.states.size()); ++i) {
+    hints.push_back({});
+    for (int j = 0; j < layout.routes[i].size(); ++j) {
+      const int t = fsm.states[i].edges[j].target;
+      const QPointF to = t >= 0 && t < layout.positions.size() ? layout.positions[t] : QPointF();
+      hints.back().push_back({layout.routes[i][j], layout.positions[i], to});
+    }
+  }
+  return hints;
+}
+
+}  // namespace
+
+FsmSnapshot FsmDocument::laidOut(const Pfsm& fsm, const QVector<QPointF>& positions) const {
+  FsmSnapshot result{fsm, positions, {}};
+  const bool fits = positions.size() == static_cast<int>(fsm.states.size());
+  if (fsm.states.empty()) return result;
+  const FsmLayout layout = layout_fsm(fsm);
+  if (!layout.ok()) {
+    if (!fits) result.positions = row_layout(static_cast<int>(fsm.states.size()));
+    return result;
+  }
+  if (!fits) result.positions = layout.positions;
+  if (result.positions == layout.positions) result.routes = hints_of(layout, fsm);
+  return result;
 }
 
 QString FsmDocument::canonical() const {
@@ -86,6 +130,43 @@ bool FsmDocument::addState(int behaviour, QPointF position) {
 bool FsmDocument::removeState(int state) {
   if (!validState(state, "Remove state")) return false;
   push(new RemoveStateCommand(this, state));
+  return true;
+}
+
+bool FsmDocument::removeStates(QVector<int> states) {
+  std::sort(states.begin(), states.end());
+  states.erase(std::unique(states.begin(), states.end()), states.end());
+  if (states.isEmpty()) return true;
+  for (int s : states)
+    if (!validState(s, "Remove states")) return false;
+  if (states.size() == 1) return removeState(states.front());
+  FsmSnapshot after = data_;
+  for (auto it = states.rbegin(); it != states.rend(); ++it) remove_state(after, *it);  // highest first
+  push(new ReplaceFsmCommand(this, std::move(after), tr("Remove %1 states").arg(states.size())));
+  return true;
+}
+
+bool FsmDocument::appendStates(const std::vector<PfsmState>& states, const QVector<QPointF>& positions,
+                               const QString& what) {
+  if (states.empty()) return true;
+  if (positions.size() != static_cast<int>(states.size()))
+    return refuse(tr("%1: %2 positions for %3 states").arg(what).arg(positions.size()).arg(states.size()));
+  const int total = stateCount() + static_cast<int>(states.size());
+  if (total > kMaxStates)
+    return refuse(tr("%1: the paper's design space allows at most %2 states; this FSM has %3 and %4 more would make %5")
+                      .arg(what)
+                      .arg(kMaxStates)
+                      .arg(stateCount())
+                      .arg(states.size())
+                      .arg(total));
+  FsmSnapshot after = data_;
+  for (size_t k = 0; k < states.size(); ++k) {
+    after.fsm.states.push_back(states[k]);
+    after.positions.push_back(positions[static_cast<int>(k)]);
+  }
+  for (const FsmIssue& issue : validate_fsm(after.fsm))
+    if (issue.error) return refuse(tr("%1: %2").arg(what, QString::fromStdString(issue.message)));
+  push(new ReplaceFsmCommand(this, std::move(after), what));
   return true;
 }
 
@@ -173,8 +254,8 @@ bool FsmDocument::makeInitial(int state) {
 bool FsmDocument::replaceFsm(const Pfsm& fsm, const QVector<QPointF>& positions) {
   for (const FsmIssue& issue : validate_fsm(fsm))
     if (issue.error) return refuse(tr("Replace FSM: %1").arg(QString::fromStdString(issue.message)));
-  FsmSnapshot after{fsm, positions};
-  if (after.positions.size() != static_cast<int>(fsm.states.size())) after.positions = layout_or_row(fsm);
+  FsmSnapshot after = laidOut(fsm, positions);
+  if (after.routes.isEmpty() && after.positions == data_.positions) after.routes = data_.routes;  // valid where they still fit
   if (after == data_) return true;
   push(new ReplaceFsmCommand(this, std::move(after), tr("Replace FSM")));
   return true;
@@ -197,8 +278,9 @@ bool FsmDocument::autoLayout(QString* error) {
     if (error) *error = layout.error;
     return refuse(tr("Auto layout: %1").arg(layout.error));
   }
-  if (layout.positions == data_.positions) return true;
-  push(new AutoLayoutCommand(this, std::move(layout.positions)));
+  QVector<QVector<EdgeRouteHint>> routes = hints_of(layout, data_.fsm);
+  if (layout.positions == data_.positions && routes == data_.routes) return true;
+  push(new AutoLayoutCommand(this, std::move(layout.positions), std::move(routes)));
   return true;
 }
 
@@ -207,8 +289,7 @@ bool FsmDocument::reset(const Pfsm& fsm, const QVector<QPointF>& positions) {
     for (const FsmIssue& issue : validate_fsm(fsm))
       if (issue.error) return refuse(tr("Load FSM: %1").arg(QString::fromStdString(issue.message)));
   undo_->clear();
-  data_.fsm = fsm;
-  data_.positions = positions.size() == static_cast<int>(fsm.states.size()) ? positions : layout_or_row(fsm);
+  data_ = laidOut(fsm, positions);
   emit changed();
   return true;
 }

@@ -7,15 +7,26 @@
 #include <QVector>
 
 #include "core/fsm/pfsm.h"
+#include "views/fsm_layout.h"
 
 class QUndoStack;
 
 namespace automode::views {
 
+/// How Graphviz drew a transition (its curve, arrow and label), valid while the transition's two
+/// states stay where Graphviz put them (`from`, `to`): the transitions of a state the user moves
+/// are drawn by the canvas's own rule, the others keep Graphviz's route.
+struct EdgeRouteHint {
+  EdgeRoute route;
+  QPointF from, to;
+  bool operator==(const EdgeRouteHint&) const = default;
+};
+
 /// What one undo step saves or restores wholesale.
 struct FsmSnapshot {
   Pfsm fsm;
   QVector<QPointF> positions;  ///< one per state
+  QVector<QVector<EdgeRouteHint>> routes;  ///< [state][edge] as laid out; may be shorter or stale
   bool operator==(const FsmSnapshot&) const = default;
 };
 
@@ -34,11 +45,15 @@ class FsmDocument : public QObject {
   /// (0, 0) for an index out of range
   QPointF position(int state) const;
   const QVector<QPointF>& positions() const { return data_.positions; }
+  /// Graphviz's route of the edge while it is valid (EdgeRouteHint), else nullptr
+  const EdgeRoute* edgeRoute(int state, int edge) const;
   /// write_fsm (canonical numeric string); empty while the FSM has no state
   QString canonical() const;
   /// write_fsm_named (the paper's dialect, for display); empty while the FSM has no state
   QString named() const;
   QUndoStack* undoStack() const { return undo_; }
+  /// unique to this document (a UUID): a paste knows whether its states come from here
+  QString id() const { return id_; }
 
   // Each edit below is one undo step and returns true, or refuses: returns false, changes
   // nothing and emits refused(message) naming the limit or the bad argument. An edit that
@@ -48,6 +63,12 @@ class FsmDocument : public QObject {
   bool addState(int behaviour, QPointF position);
   /// removes the state, its edges and the edges into it; later states and targets shift down by one
   bool removeState(int state);
+  /// removeState for several states at once, one step
+  bool removeStates(QVector<int> states);
+  /// appends states (edge targets are indices of the result, so a state may point at another
+  /// appended one) at positions, one step named `what` ("Paste 2 states"); refused past the
+  /// paper's limits ("Paste: …" with what is too much) or when the result does not validate
+  bool appendStates(const std::vector<PfsmState>& states, const QVector<QPointF>& positions, const QString& what);
   /// a whole drag is one call
   bool moveState(int state, QPointF position);
   /// the parameters become the new behaviour's defaults
@@ -71,7 +92,8 @@ class FsmDocument : public QObject {
   /// one step; positions are kept when the state count is unchanged, else laid out anew. On a
   /// reader error returns false with *error (token named) and changes nothing; emits no refused().
   bool replaceFromString(const QString& text, QString* error = nullptr);
-  /// Graphviz layout of the states (views/fsm_layout.h), one step; false with *error if it fails
+  /// Graphviz layout of the states and of the transitions' labels (views/fsm_layout.h), one step;
+  /// false with *error if it fails
   bool autoLayout(QString* error = nullptr);
   /// replaces everything without an undo step and clears the stack (a file just opened);
   /// positions of the wrong length are laid out. An FSM validate_fsm finds errors in is refused
@@ -92,9 +114,13 @@ class FsmDocument : public QObject {
   bool validEdge(int state, int edge, const char* what);
   bool checkParameter(const QString& owner, int module_id, bool behaviour, const QString& flag, double value);
   void push(FsmCommand* command);
+  /// positions, or Graphviz's when they do not fit fsm, with the routes of Graphviz's layout
+  /// when the positions are Graphviz's (a file saved without moving a state)
+  FsmSnapshot laidOut(const Pfsm& fsm, const QVector<QPointF>& positions) const;
 
   FsmSnapshot data_;
   QUndoStack* undo_;
+  QString id_;
   int merge_serial_ = 0;
 };
 

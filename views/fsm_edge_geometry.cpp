@@ -85,11 +85,10 @@ std::vector<std::vector<double>> edge_bends(const Pfsm& fsm) {
   return bends;
 }
 
-EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size, double bend) {
-  const QPointF dir = unit(to - from, QPointF(1, 0));
-  const QPointF control = control_point(from, to, bend);
-  const QPointF start = ellipse_border(from, from_size, control);
-  const QPointF tip = ellipse_border(to, to_size, control);
+namespace {
+
+// the quadratic from start to tip through control, with its arrow head and label
+EdgeShape quadratic(QPointF start, QPointF control, QPointF tip, QPointF dir) {
   EdgeShape shape;
   shape.path.moveTo(start);
   shape.path.quadTo(control, tip);
@@ -98,6 +97,32 @@ EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size,
   const QPointF base = tip - back * kArrowLength;
   shape.arrow << tip << base + side * kArrowHalfWidth << base - side * kArrowHalfWidth;
   shape.label = 0.25 * start + 0.5 * control + 0.25 * tip;
+  return shape;
+}
+
+}  // namespace
+
+EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size, double bend) {
+  const QPointF dir = unit(to - from, QPointF(1, 0));
+  const QPointF control = control_point(from, to, bend);
+  const QPointF start = ellipse_border(from, from_size, control);
+  const QPointF tip = ellipse_border(to, to_size, control);
+  return quadratic(start, control, tip, dir);
+}
+
+EdgeShape route_shape(const EdgeRoute& route) {
+  EdgeShape shape;
+  if (route.curve.isEmpty()) return shape;
+  shape.path.moveTo(route.curve[0]);
+  for (int k = 1; k + 2 < route.curve.size(); k += 3) shape.path.cubicTo(route.curve[k], route.curve[k + 1], route.curve[k + 2]);
+  // the arrow from the curve's end to Graphviz's tip (its length is the canvas's: arrowsize 1.2)
+  const QPointF base = route.curve.back();
+  const QPointF last_control = route.curve[std::max<qsizetype>(0, route.curve.size() - 2)];
+  const QPointF forward = unit(route.tip - base, unit(base - last_control, QPointF(1, 0)));
+  const QPointF side(-forward.y(), forward.x());
+  const QPointF tip = route.tip == base ? base + forward * kArrowLength : route.tip;
+  shape.arrow << tip << base + side * kArrowHalfWidth << base - side * kArrowHalfWidth;
+  shape.label = route.label;
   return shape;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/fsm/pfsm.h"
+#include "views/fsm_layout.h"
 
 namespace automode::views {
 
@@ -22,7 +23,7 @@ std::vector<std::vector<double>> edge_bends(const Pfsm& fsm);
 struct EdgeShape {
   QPainterPath path;    ///< from the source node's border to the arrow tip
   QPolygonF arrow;      ///< the arrow head
-  QPointF label;        ///< the middle of the curve
+  QPointF label;        ///< the label's centre: the middle of the curve, or where Graphviz put it
 };
 
 /// A node's ellipse, as an obstacle for the transitions that do not join it.
@@ -38,5 +39,8 @@ double clear_bend(QPointF from, QPointF to, double bend, const std::vector<NodeE
 /// The curve from the node at `from` (ellipse of size from_size) to the node at `to`, bent by
 /// `bend` to the left of the direction of travel (y down).
 EdgeShape edge_shape(QPointF from, QSizeF from_size, QPointF to, QSizeF to_size, double bend);
+
+/// The curve, arrow and label of a transition as Graphviz routed it.
+EdgeShape route_shape(const EdgeRoute& route);
 
 }  // namespace automode::views

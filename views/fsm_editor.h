@@ -1,7 +1,7 @@
 #pragma once
-/// The PFSM graph editor of the studio: palette | canvas | inspector, the FSM string below, and a
-/// message line for refused edits. Owns the FsmDocument; a main window embeds it, adds its
-/// actions to menus and listens to designChanged.
+/// The PFSM graph editor of the studio: palette and inspector | canvas, the FSM string and the
+/// problems list below, and a message line for refused edits. Owns the FsmDocument; a main window
+/// embeds it, adds its actions to menus and listens to designChanged.
 #include <QString>
 #include <QStringList>
 #include <QWidget>
@@ -15,6 +15,7 @@ class FsmCanvas;
 class FsmDocument;
 class FsmInspector;
 class FsmPalette;
+class FsmProblems;
 class FsmTextPane;
 
 class FsmEditor : public QWidget {
@@ -28,6 +29,7 @@ class FsmEditor : public QWidget {
   FsmPalette* palette() const { return palette_; }
   FsmInspector* inspector() const { return inspector_; }
   FsmTextPane* textPane() const { return text_; }
+  FsmProblems* problems() const { return problems_; }
 
   /// the document's canonical string (empty while it has no state)
   QString canonical() const;
@@ -44,6 +46,15 @@ class FsmEditor : public QWidget {
   QAction* redoAction() const { return redo_; }
   QAction* deleteAction() const { return delete_; }
   QAction* autoLayoutAction() const { return layout_; }
+  /// on the canvas (the text pane keeps its own): Ctrl+C, Ctrl+V, Ctrl+D, Ctrl+A
+  QAction* copyAction() const { return copy_; }
+  QAction* pasteAction() const { return paste_; }
+  QAction* duplicateAction() const { return duplicate_; }
+  QAction* selectAllAction() const { return select_all_; }
+  /// the graph's view, anywhere in the editor: Ctrl++ (and Ctrl+=), Ctrl+-, Ctrl+0
+  QAction* zoomInAction() const { return zoom_in_; }
+  QAction* zoomOutAction() const { return zoom_out_; }
+  QAction* fitAction() const { return fit_; }
 
   /// reads a .fsm file or a plain FSM string file (views/fsm_file.h); clears the undo history
   bool openFile(const QString& path, QString* error = nullptr);
@@ -56,6 +67,10 @@ class FsmEditor : public QWidget {
   /// the graph as drawn (without the selection) as SVG / PNG (2 pixels per scene unit)
   bool exportSvg(const QString& path, QString* error = nullptr);
   bool exportPng(const QString& path, QString* error = nullptr);
+  /// the graph as drawn as a standalone LaTeX/TikZ picture (views/fsm_tikz.h), written atomically
+  bool exportTikz(const QString& path, QString* error = nullptr);
+  /// the .tex text exportTikz writes
+  QString tikz() const;
 
   /// files opened or saved, most recent first, at most kMaxRecentFiles, kept in
   /// QSettings("AutoMoDe", "Studio") under "recentFiles"
@@ -79,11 +94,19 @@ class FsmEditor : public QWidget {
   FsmCanvas* canvas_;
   FsmInspector* inspector_;
   FsmTextPane* text_;
+  FsmProblems* problems_;
   QLabel* message_;
   QAction* undo_;
   QAction* redo_;
   QAction* delete_;
   QAction* layout_;
+  QAction* copy_;
+  QAction* paste_;
+  QAction* duplicate_;
+  QAction* select_all_;
+  QAction* zoom_in_;
+  QAction* zoom_out_;
+  QAction* fit_;
   QString current_file_;
 };
 

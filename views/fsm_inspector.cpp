@@ -23,8 +23,16 @@ namespace automode::views {
 
 namespace {
 
-QComboBox* module_combo(std::span<const ModuleSpec> modules, QWidget* parent) {
+// a combo box that shrinks with a narrow inspector instead of widening it to its longest item
+QComboBox* narrow_combo(QWidget* parent) {
   auto* combo = new QComboBox(parent);
+  combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  combo->setMinimumContentsLength(8);
+  return combo;
+}
+
+QComboBox* module_combo(std::span<const ModuleSpec> modules, QWidget* parent) {
+  auto* combo = narrow_combo(parent);
   for (const ModuleSpec& m : modules) combo->addItem(qstr(m.label), m.id);
   return combo;
 }
@@ -111,6 +119,8 @@ void FsmInspector::rebuild() {
   form_ = new QWidget(this);
   auto* form = new QFormLayout(form_);
   form->setContentsMargins(0, 0, 0, 0);
+  // labels above their fields: the inspector is a narrow column beside the graph
+  form->setRowWrapPolicy(QFormLayout::WrapAllRows);
   title_ = new QLabel(form_);
   title_->setWordWrap(true);
   form->addRow(title_);
@@ -145,7 +155,7 @@ void FsmInspector::rebuild() {
   connect(condition_, &QComboBox::currentIndexChanged, this, [this] {
     if (edge_ >= 0) document_->setCondition(state_, edge_, condition_->currentData().toInt());
   });
-  target_ = new QComboBox(form_);
+  target_ = narrow_combo(form_);
   for (int i = 0; i < static_cast<int>(fsm.states.size()); ++i)
     if (i != state_) target_->addItem(state_label(fsm, i), i);  // a self-loop is not offered
   form->addRow(tr("Target"), target_);

@@ -2,12 +2,17 @@
 
 #include <graphviz/gvc.h>
 
+#include <QGuiApplication>
+
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "views/fsm_labels.h"
+#include "views/fsm_node_size.h"
 
 namespace automode::views {
 
@@ -16,39 +21,59 @@ namespace {
 // horizontal distance of row_layout, about what dot leaves between two states and a diamond
 constexpr double kRowSpacing = 220;
 
-// marks the edges that close a cycle in a depth-first walk from S0 (then from unreached states)
-void mark_back_edges(const Pfsm& fsm, int state, std::vector<int>& mark, std::vector<std::vector<bool>>& back) {
-  mark[state] = 1;  // on the stack
-  const auto& edges = fsm.states[state].edges;
-  for (size_t j = 0; j < edges.size(); ++j) {
-    const int t = edges[j].target;
-    if (t < 0 || t >= static_cast<int>(fsm.states.size())) continue;
-    if (mark[t] == 1) back[state][j] = true;
-    else if (mark[t] == 0) mark_back_edges(fsm, t, mark, back);
+// a DOT string literal
+std::string quoted(const QString& text) {
+  std::string out = "\"";
+  for (const char c : text.toStdString()) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
   }
-  mark[state] = 2;  // done
+  return out + "\"";
 }
 
 }  // namespace
 
+QString edge_label_text(const PfsmEdge& edge) {
+  QString text = condition_label(edge.condition);
+  if (const QString params = params_text(find_condition(edge.condition), edge.params); !params.isEmpty())
+    text += "\n" + params;
+  return text;
+}
+
 std::string layout_dot(const Pfsm& fsm) {
-  // inches: about the canvas's node size; ranksep leaves a label's width between two ranks
+  // A labelled edge spans two ranks in dot (its label is a node of the middle one), so ranksep is
+  // small: the label ranks make the room. Font size in points = canvas units: the canvas's label
+  // font is 13 px plus a box round it, which dot's 14 pt estimate covers (it sizes a label by its
+  // text alone); nodesep keeps parallel labels and curves apart. These values leave no label on
+  // another curve, label or node in 44 designs of 2 to 4 states, random and the paper's
+  // (tests/views/fsm_edge_labels_test.cpp checks some). Every edge sets ranks: dot turns the ones
+  // closing a cycle round itself, and routes them with their labels in mind (with
+  // constraint=false it did not, and curves crossed labels). arrowsize 1.2: 12-unit arrow heads.
   std::string dot =
-      "digraph fsm_layout {rankdir=LR; nodesep=0.45; ranksep=1.5; "
-      "node [shape=ellipse, fixedsize=true, width=1.9, height=0.8];";
+      "digraph fsm_layout {rankdir=LR; nodesep=0.5; ranksep=0.2; "
+      "node [shape=ellipse, fixedsize=true, width=1.9, height=0.8]; edge [fontsize=14, arrowsize=1.2];";
   const int n = static_cast<int>(fsm.states.size());
-  std::vector<int> mark(n, 0);
-  std::vector<std::vector<bool>> back(n);
-  for (int i = 0; i < n; ++i) back[i].assign(fsm.states[i].edges.size(), false);
-  for (int i = 0; i < n; ++i)
-    if (mark[i] == 0) mark_back_edges(fsm, i, mark, back);
-  for (int i = 0; i < n; ++i) dot += " S" + std::to_string(i) + ";";
-  // edges closing a cycle do not set ranks, so a loop back to S0 does not stretch the graph into a line
+  // node sizes in inches, as the canvas draws them (with the initial state's ring)
+  const bool fonts = QGuiApplication::instance() != nullptr;
+  for (int i = 0; i < n; ++i) {
+    dot += " S" + std::to_string(i);
+    if (fonts) {
+      const QSizeF size = state_outline_size(fsm, i, QGuiApplication::font());
+      dot += " [width=" + std::to_string(size.width() / 72) + ", height=" + std::to_string(size.height() / 72) + "]";
+    }
+    dot += ";";
+  }
   for (int i = 0; i < n; ++i)
     for (size_t j = 0; j < fsm.states[i].edges.size(); ++j) {
       const int t = fsm.states[i].edges[j].target;
       if (t < 0 || t >= n || t == i) continue;
-      dot += " S" + std::to_string(i) + " -> S" + std::to_string(t) + (back[i][j] ? " [constraint=false];" : ";");
+      const QString label = edge_label_text(fsm.states[i].edges[j]);
+      dot += " S" + std::to_string(i) + " -> S" + std::to_string(t) + " [id=\"" + std::to_string(i) + "_" +
+             std::to_string(j) + "\", label=" + quoted(label) + "];";
     }
   return dot + "}";
 }
@@ -68,12 +93,12 @@ FsmLayout layout_fsm(const Pfsm& fsm) {
   if (fsm.states.empty()) return result;
   const std::string dot = layout_dot(fsm);
   GVC_t* const gvc = graphviz_context();
-  if (!gvc) return {{}, "Graphviz: could not create a context"};
+  if (!gvc) return {{}, {}, "Graphviz: could not create a context"};
   Agraph_t* graph = agmemread(dot.c_str());
-  if (!graph) return {{}, "Graphviz could not read the DOT text of the FSM"};
+  if (!graph) return {{}, {}, "Graphviz could not read the DOT text of the FSM"};
   if (gvLayout(gvc, graph, "dot") != 0) {
     agclose(graph);
-    return {{}, "Graphviz could not lay out the FSM (is the dot layout plugin installed?)"};
+    return {{}, {}, "Graphviz could not lay out the FSM (is the dot layout plugin installed?)"};
   }
   double min_x = std::numeric_limits<double>::max(), min_y = std::numeric_limits<double>::max();
   for (size_t i = 0; i < fsm.states.size(); ++i) {
@@ -90,13 +115,40 @@ FsmLayout layout_fsm(const Pfsm& fsm) {
     min_x = std::min(min_x, p.x());
     min_y = std::min(min_y, p.y());
   }
+  for (const PfsmState& s : fsm.states) result.routes.push_back(QVector<EdgeRoute>(static_cast<int>(s.edges.size())));
+  auto canvas_point = [](pointf p) { return QPointF(p.x, -p.y); };
+  for (Agnode_t* node = agfstnode(graph); node && result.ok(); node = agnxtnode(graph, node))
+    for (Agedge_t* edge = agfstout(graph, node); edge; edge = agnxtout(graph, edge)) {
+      char id_key[] = "id";
+      const char* id = agget(edge, id_key);
+      int i = -1, j = -1;
+      if (!id || std::sscanf(id, "%d_%d", &i, &j) != 2) continue;
+      if (i < 0 || i >= result.routes.size() || j < 0 || j >= result.routes[i].size()) continue;
+      const textlabel_t* label = ED_label(edge);
+      const splines* spl = ED_spl(edge);
+      if (!label || !label->set || !spl || spl->size < 1 || spl->list[0].size < 4) continue;
+      // dot draws one Bézier per edge between two plain nodes; the arrow ends it (eflag)
+      const bezier& b = spl->list[0];
+      EdgeRoute route;
+      for (int k = 0; k < b.size; ++k) route.curve.push_back(canvas_point(b.list[k]));
+      route.tip = b.eflag ? canvas_point(b.ep) : route.curve.back();
+      route.label = canvas_point(label->pos);
+      result.routes[i][j] = std::move(route);
+    }
   gvFreeLayout(gvc, graph);
   agclose(graph);
   if (!result.ok()) {
     result.positions.clear();
     return result;
   }
-  for (QPointF& p : result.positions) p -= QPointF(min_x, min_y);
+  const QPointF origin(min_x, min_y);
+  for (QPointF& p : result.positions) p -= origin;
+  for (auto& edges : result.routes)
+    for (EdgeRoute& r : edges) {
+      for (QPointF& p : r.curve) p -= origin;
+      r.tip -= origin;
+      r.label -= origin;
+    }
   return result;
 }
 

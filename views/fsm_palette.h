@@ -1,13 +1,17 @@
 #pragma once
 /// The module palette of the FSM editor: the registry's behaviours and conditions as lists.
-/// Clicking a behaviour asks for a new state; the current behaviour and condition are what the
-/// canvas uses for a double-click and for a dragged transition.
+/// A click only chooses the current behaviour or condition (what the canvas uses for a
+/// double-click and for a dragged transition); a behaviour is added as a state by dragging it
+/// onto the canvas (kBehaviourMimeType) or by double-clicking it.
 #include <QWidget>
 
 class QListWidget;
 class QListWidgetItem;
 
 namespace automode::views {
+
+/// MIME type of a behaviour dragged from the palette; the data is its id in ASCII digits.
+inline constexpr char kBehaviourMimeType[] = "application/x-automode-behaviour";
 
 class FsmPalette : public QWidget {
   Q_OBJECT
@@ -24,7 +28,7 @@ class FsmPalette : public QWidget {
   QListWidget* conditionList() const { return conditions_; }
 
  signals:
-  /// a behaviour was clicked: add a state with it
+  /// a behaviour was double-clicked: add a state with it
   void behaviourActivated(int behaviour);
   void currentBehaviourChanged(int behaviour);
   void currentConditionChanged(int condition);

@@ -151,15 +151,18 @@ void FsmTextPane::showError(const QString& message) {
     marks << mark;
   }
   edit_->setExtraSelections(marks);
+  emit errorChanged(error_);  // also for the same first error: the text, and its other problems, changed
 }
 
 void FsmTextPane::clearError() {
+  const bool changed = !error_.isEmpty();
   error_.clear();
   error_label_->clear();
   error_label_->hide();
   highlight_start_ = -1;
   highlight_length_ = 0;
   edit_->setExtraSelections({});
+  if (changed) emit errorChanged(QString());
 }
 
 }  // namespace automode::views

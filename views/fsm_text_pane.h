@@ -44,6 +44,8 @@ class FsmTextPane : public QWidget {
  signals:
   /// the text replaced the document's FSM
   void applied();
+  /// the text was checked and does not read (message), or its error went (empty message)
+  void errorChanged(const QString& message);
 
  private:
   void documentChanged();

@@ -181,9 +181,10 @@ class FsmCanvasTest : public QObject {
   }
 
   void fitGraphShowsEveryNode() {
-    doc_->reset(test::fig2(), {QPointF(0, 0), QPointF(3000, 1200)});
+    doc_->reset(test::fig2(), {QPointF(0, 0), QPointF(850, 350)});
     canvas_->fitGraph();
     QVERIFY(canvas_->zoom() < 1);
+    QVERIFY(canvas_->zoom() >= FsmCanvas::kMinFitZoom);
     for (int i = 0; i < 2; ++i) QVERIFY(port()->rect().contains(node(i)));
     // the mouse still hits nodes at any zoom
     QTest::mouseClick(port(), Qt::LeftButton, {}, node(1));

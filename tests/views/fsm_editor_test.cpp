@@ -115,20 +115,6 @@ class FsmEditorTest : public QObject {
     QVERIFY(editor.message().isEmpty());  // the next change clears it
   }
 
-  void clickingAPaletteBehaviourAddsAState() {
-    FsmEditor editor;
-    editor.document()->reset(test::fig2());
-    QListWidget* list = editor.palette()->behaviourList();
-    list->setCurrentRow(3);
-    emit list->itemClicked(list->item(3));
-    QCOMPARE(editor.document()->stateCount(), 3);
-    QCOMPARE(editor.document()->fsm().states[2].behaviour, 3);
-    QCOMPARE(editor.canvas()->currentBehaviour(), 3);
-    QCOMPARE(editor.canvas()->selectedState(), 2);
-    QVERIFY(editor.document()->position(2) != editor.document()->position(0));
-    QVERIFY(editor.document()->position(2) != editor.document()->position(1));
-  }
-
   void exportsTheGraphAsSvgAndPng() {
     FsmEditor editor;
     editor.document()->reset(test::fig2());

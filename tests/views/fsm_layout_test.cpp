@@ -41,12 +41,25 @@ class FsmLayoutTest : public QObject {
     for (const QPointF& p : layout.positions) QVERIFY(p.x() >= 0 && p.y() >= 0);
   }
 
-  void cyclesDoNotSetRanks() {
-    // Fig. 2's edges back to S0 close the cycle S0 → S1 → S0: they leave S1's rank alone
+  void everyTransitionHasItsRouteAndLabel() {
+    // Fig. 2's edges back to S0: dot turns them round for the ranks itself
     const std::string dot = layout_dot(test::fig2());
     QVERIFY(dot.find("rankdir=LR") != std::string::npos);
-    QVERIFY(dot.find("S0 -> S1;") != std::string::npos);
-    QVERIFY(dot.find("S1 -> S0 [constraint=false];") != std::string::npos);
+    QVERIFY(dot.find("S0 -> S1 [id=\"0_0\", label=\"BlackFloor\\nβ=1\"];") != std::string::npos);
+    QVERIFY(dot.find("S1 -> S0 [id=\"1_0\", label=\"FixedProbability\\nβ=0.25\"];") != std::string::npos);
+    FsmLayout layout = layout_fsm(test::fig2());
+    QVERIFY2(layout.ok(), qPrintable(layout.error));
+    QCOMPARE(layout.routes.size(), 2);
+    QCOMPARE(layout.routes[1].size(), 2);
+    for (const auto& edges : layout.routes)
+      for (const EdgeRoute& r : edges) {
+        QVERIFY(r.curve.size() >= 4 && (r.curve.size() - 1) % 3 == 0);
+        QVERIFY(r.label.x() > -50 && r.label.y() > -100);  // near the nodes, in canvas units
+      }
+    // the curve of S0 → S1 starts at S0's side and its arrow ends at S1's
+    const EdgeRoute& r = layout.routes[0][0];
+    QVERIFY(QLineF(r.curve.front(), layout.positions[0]).length() < QLineF(r.curve.front(), layout.positions[1]).length());
+    QVERIFY(QLineF(r.tip, layout.positions[1]).length() < QLineF(r.tip, layout.positions[0]).length());
   }
 
   void oneStateAndNoState() {
