@@ -2,6 +2,7 @@
 // ready to play (the main job on a machine with a display).
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QScreen>
 #include <QTimer>
 #include <cstdio>
 
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
     window.markDesignUnmodified();  // the design the studio opened on is nothing to save yet
   }
   if (cli.isSet(bench)) return automode::studio::run_playback_benchmark(window);
-  if (cli.isSet(shots)) {  // the tour sets its own sizes and offers nothing back
+  if (cli.isSet(shots)) {  // the whole screen, as a user on it sees the window; nothing offered back
+    if (window.screen()) window.resize(window.screen()->availableGeometry().size());
     window.show();
     automode::studio::start_screenshot_tour(window, cli.value(shots));
     return app.exec();

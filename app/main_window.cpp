@@ -82,7 +82,6 @@ MainWindow::MainWindow(QWidget* parent, const QString& autosave_root)
   split_->setStretchFactor(0, 1);
   split_->setStretchFactor(1, 1);
   split_->setChildrenCollapsible(false);
-  split_->setSizes({560, 560});
   setCentralWidget(split_);
   buildDocks();
   // the live link: the swarm's states on the graph, the robot clicked in the arena in the Robot dock
@@ -111,7 +110,13 @@ MainWindow::MainWindow(QWidget* parent, const QString& autosave_root)
     if (clean) autosaver_->clear();  // the file on disk holds the design
     updateTitle();
   });
-  connect(editor_, &views::FsmEditor::currentFileChanged, this, &MainWindow::updateTitle);
+  connect(editor_, &views::FsmEditor::currentFileChanged, this, [this](const QString& path) {
+    tests_->setDesignName(QFileInfo(path).fileName());
+    updateTitle();
+  });
+  connect(protocol_, &ProtocolPanel::studyEnded, this, [this](bool complete) {
+    statusBar()->showMessage(complete ? tr("Study complete and analysed") : tr("Study stopped: resumable"), 10000);
+  });
   connect(tests_, &TestPanel::replayRequested, arena_, &ArenaPanel::replaySeed);
   connect(tests_, &TestPanel::testFinished, sessions_, &SessionPanel::recordTest);
   // a running C-Human session fixes its task, and a crash leaves it to be resumed
@@ -161,7 +166,10 @@ MainWindow::MainWindow(QWidget* parent, const QString& autosave_root)
   connect(editor_, &views::FsmEditor::recentFilesChanged, this, &MainWindow::updateRecentMenu);
   buildMenus();
   default_state_ = saveState(kLayoutVersion);
-  default_split_ = split_->sizes();
+  // the default sizes need the window's size: once it is shown, unless a saved layout came back
+  QTimer::singleShot(0, this, [this] {
+    if (!layout_restored_) applyDefaultSizes();
+  });
   updateTitle();
 }
 
@@ -182,7 +190,7 @@ void MainWindow::buildDocks() {
     addDockWidget(area, d);
     return d;
   };
-  QDockWidget* task_dock = dock(tasks_, tr("Task"), "taskDock", Qt::LeftDockWidgetArea);
+  dock(tasks_, tr("Task"), "taskDock", Qt::LeftDockWidgetArea);
   QDockWidget* test_dock = dock(tests_, tr("Test"), "testDock", Qt::BottomDockWidgetArea);
   QDockWidget* design_dock = dock(designs_, tr("Automatic design"), "designDock", Qt::BottomDockWidgetArea);
   QDockWidget* session_dock = dock(sessions_, tr("C-Human session"), "sessionDock", Qt::BottomDockWidgetArea);
@@ -195,9 +203,6 @@ void MainWindow::buildDocks() {
   robot_ = new views::RobotInspector;  // raised when a robot is clicked in the arena
   tabifyDockWidget(controller_dock, dock(robot_, tr("Robot"), "robotDock", Qt::BottomDockWidgetArea));
   test_dock->raise();
-  // the editor and the arena get the room, the docks a strip each
-  resizeDocks({task_dock}, {260}, Qt::Horizontal);
-  resizeDocks({test_dock}, {230}, Qt::Vertical);
 }
 
 QList<QAction*> MainWindow::dockToggles() const {
@@ -263,6 +268,7 @@ void MainWindow::onDesignText(const QString& text) {
   auto shared = std::make_shared<const Design>(std::move(*design));
   live_->setDesign(*shared, state_labels(*shared));  // first: the arena's reload shows tick 0
   arena_->setDesign(shared, state_labels(*shared));
+  tests_->setDesignName(QFileInfo(editor_->currentFile()).fileName());  // results are labelled with it
   tests_->setDesign(text);
   sessions_->setCurrentDesign(text);
 }
@@ -409,14 +415,26 @@ bool MainWindow::restoreLayout() {
   QList<int> split;
   for (const QVariant& v : settings.value(kSplitKey).toList()) split << v.toInt();
   if (split.size() == 2 && split[0] > 0 && split[1] > 0) split_->setSizes(split);
+  layout_restored_ = state;
   return state;
+}
+
+void MainWindow::applyDefaultSizes() {
+  // the editor and the arena get the room, the docks a strip each; on a laptop screen the strips
+  // are narrower and the editor gets a little more than half, so the graph's labels stay readable
+  const bool small = width() < 1600;
+  resizeDocks({findChild<QDockWidget*>("taskDock")}, {small ? 215 : 270}, Qt::Horizontal);
+  resizeDocks({findChild<QDockWidget*>("testDock")}, {small ? 215 : 260}, Qt::Vertical);
+  const int central = split_->width();
+  const int editor = central * (small ? 56 : 50) / 100;
+  split_->setSizes({editor, central - editor});
 }
 
 void MainWindow::resetLayout() {
   restoreState(default_state_, kLayoutVersion);
   for (QDockWidget* d : findChildren<QDockWidget*>()) d->show();
   findChild<QDockWidget*>("testDock")->raise();
-  split_->setSizes(default_split_);
+  applyDefaultSizes();
 }
 
 bool MainWindow::recoverDesign(const Autosaver::Orphan& orphan, QString* error) {
@@ -498,7 +516,9 @@ QList<QPair<QString, QString>> MainWindow::shortcutList() const {
   for (QAction* a : findChildren<QAction*>()) {
     if (a->shortcut().isEmpty()) continue;
     const QString name = a->text().remove('&').remove(QStringLiteral("…"));
-    const QString keys = a->shortcut().toString(QKeySequence::NativeText);
+    QStringList all;
+    for (const QKeySequence& k : a->shortcuts()) all << k.toString(QKeySequence::NativeText);
+    const QString keys = all.join(tr(" or "));
     if (seen.contains(name + keys)) continue;
     seen << name + keys;
     list.append({name, keys});
@@ -565,6 +585,11 @@ void MainWindow::buildMenus() {
     QString error;
     if (!path.isEmpty() && !editor_->exportPng(path, &error)) QMessageBox::warning(this, tr("Export"), error);
   });
+  file->addAction(tr("Export graph as TikZ…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export TikZ"), {}, tr("LaTeX (*.tex)"));
+    QString error;
+    if (!path.isEmpty() && !editor_->exportTikz(path, &error)) QMessageBox::warning(this, tr("Export"), error);
+  });
   file->addSeparator();
   // close() runs closeEvent, which asks before anything is lost
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -574,9 +599,14 @@ void MainWindow::buildMenus() {
   edit->addAction(editor_->redoAction());
   edit->addAction(editor_->deleteAction());
   edit->addAction(editor_->autoLayoutAction());
+  edit->addSeparator();
+  for (QAction* a : {editor_->copyAction(), editor_->pasteAction(), editor_->duplicateAction(), editor_->selectAllAction()})
+    edit->addAction(a);
 
   view_ = menuBar()->addMenu(tr("&View"));
   for (QAction* toggle : dockToggles()) view_->addAction(toggle);
+  view_->addSeparator();
+  for (QAction* a : {editor_->zoomInAction(), editor_->zoomOutAction(), editor_->fitAction()}) view_->addAction(a);
   view_->addSeparator();
   view_->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
 

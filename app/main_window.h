@@ -112,6 +112,7 @@ class MainWindow : public QMainWindow {
   /// false when the user cancelled quitting with a running C-Human session
   bool confirmSessionQuit();
   void saveLayout();
+  void applyDefaultSizes();
   void showShortcuts();
   void showAbout();
 
@@ -132,7 +133,7 @@ class MainWindow : public QMainWindow {
   UnsavedPrompt prompt_;
   std::unique_ptr<Autosaver> autosaver_;
   QByteArray default_state_;  ///< the dock layout as built, for View → Reset layout
-  QList<int> default_split_;
+  bool layout_restored_ = false;
   qint64 max_autosave_us_ = 0;
 };
 
