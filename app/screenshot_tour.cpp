@@ -28,6 +28,8 @@
 #include "app/test_panel.h"
 #include "views/arena_view.h"
 #include "views/fsm_editor.h"
+#include "views/fsm_problems.h"
+#include "views/fsm_text_pane.h"
 
 namespace automode::studio {
 
@@ -56,6 +58,43 @@ class Tour : public QObject {
         [this] { return save(window_.editor(), "editor.png"); },
         [this] { return save(window_.tasks(), "task.png"); },
         [this] {
+          // the live link: a robot clicked, its state ringed in the graph, the Robot dock
+          window_.arena()->view()->setSelectedRobot(3);
+          raise("robotDock");
+          return true;
+        },
+        [this] { return save(&window_, "robot-inspector.png"); },
+        [this] {
+          // every overlay on, then a scrub back to tick 150 (the F of that tick, no sensor overlays)
+          window_.arena()->view()->setOverlays({true, true, true, true});
+          QApplication::processEvents();
+          save(window_.arena(), "overlays.png");
+          window_.arena()->timeSlider()->setValue(150);
+          return true;
+        },
+        [this] { return window_.arena()->shownTick() == 150; },
+        [this] {
+          QApplication::processEvents();
+          window_.arena()->view()->setSelectedRobot(-1);
+          return save(&window_, "scrubbed.png");
+        },
+        [this] {
+          // a typed string with values out of their ranges: every problem listed at once
+          window_.editor()->textPane()->editor()->setPlainText(
+              "--nstates 2 --s0 4 --att0 7 --n0 1 --n0x0 0 --c0x0 0 --p0x0 1.5 --s1 1 --n1 1 --n1x0 0 --c1x0 5 --p1x0 3");
+          return true;
+        },
+        [this] { return !window_.editor()->problems()->problems().empty(); },
+        [this] {
+          QApplication::processEvents();
+          const bool ok = save(window_.editor(), "problems.png");
+          // back to the design the tour plays (the document never took the refused string)
+          window_.editor()->textPane()->editor()->setPlainText(window_.editor()->canonical());
+          window_.editor()->textPane()->applyNow();
+          window_.arena()->view()->setOverlays({false, true, true, true});
+          return ok;
+        },
+        [this] {
           raise("testDock");
           window_.tests()->setSeedCount(10);
           return window_.tests()->run();
@@ -69,7 +108,7 @@ class Tour : public QObject {
           d->setBudget(5000);
           d->setOutputDirectory(scratch_.filePath("design"));
           connect(&d->runner(), &DesignRunner::progress, this, [this](const DesignProgress& p) {
-            has_best_ = has_best_ || (p.has_best && p.iteration >= 2);
+            has_best_ = has_best_ || (p.has_best && p.iteration >= 3);  // a few races on the plot
           });
           return d->start();
         },
