@@ -17,7 +17,9 @@ namespace {
 constexpr char kDesignFile[] = "design.fsm";
 constexpr char kOriginFile[] = "origin.json";
 constexpr char kSessionFile[] = "session.json";
-constexpr char kLockFile[] = "lock";
+// beside the folder, not in it: a studio locks before it creates its folder, so a folder is never
+// seen unlocked while its studio is being born
+QString lock_path(const QString& folder) { return folder + QStringLiteral(".lock"); }
 
 bool write_atomically(const QString& path, const QByteArray& bytes, QString* error) {
   QSaveFile file(path);  // a temporary file renamed over path on commit
@@ -38,10 +40,11 @@ QString Autosaver::defaultRoot() {
 
 Autosaver::Autosaver(const QString& root) {
   folder_ = root + '/' + QUuid::createUuid().toString(QUuid::WithoutBraces);
-  QDir().mkpath(folder_);
-  lock_ = std::make_unique<QLockFile>(folder_ + '/' + kLockFile);
+  QDir().mkpath(root);
+  lock_ = std::make_unique<QLockFile>(lock_path(folder_));
   lock_->setStaleLockTime(0);  // stale only when its studio is gone, however long it ran
   if (!lock_->tryLock(0)) error_ = QStringLiteral("%1: cannot lock the autosave folder").arg(folder_);
+  QDir().mkpath(folder_);
   worker_ = std::thread([this] { run(); });
 }
 
@@ -158,7 +161,7 @@ QList<Autosaver::Orphan> Autosaver::orphans(const QString& root) {
   QList<Orphan> found;
   for (const QFileInfo& entry : QDir(root).entryInfoList(QDir::Dirs | QDir::NoDotAndDotDot)) {
     const QString folder = entry.absoluteFilePath();
-    QLockFile lock(folder + '/' + kLockFile);
+    QLockFile lock(lock_path(folder));
     lock.setStaleLockTime(0);
     if (!lock.tryLock(0)) continue;  // its studio is still running
     lock.unlock();
@@ -181,6 +184,9 @@ QList<Autosaver::Orphan> Autosaver::orphans(const QString& root) {
   return found;
 }
 
-void Autosaver::discard(const Orphan& orphan) { QDir(orphan.folder).removeRecursively(); }
+void Autosaver::discard(const Orphan& orphan) {
+  QDir(orphan.folder).removeRecursively();
+  QFile::remove(lock_path(orphan.folder));  // a stale lock a killed studio left
+}
 
 }  // namespace automode::studio

@@ -1,8 +1,8 @@
 #pragma once
 /// Keeps the open design on disk as the user edits it, so a crash or a `kill -9` loses no work.
 /// Each studio has its own folder, <root>/<id>/, holding design.fsm (the .fsm JSON, written
-/// atomically), origin.json (the file it was opened from, the time), session.json (the record of a
-/// running C-Human session) and a lock file held while the studio runs. A folder whose lock is stale belongs to a studio that did not end cleanly: its
+/// atomically), origin.json (the file it was opened from, the time) and session.json (the record of
+/// a running C-Human session), and a lock file beside it, <root>/<id>.lock, held while it runs. A folder whose lock is stale belongs to a studio that did not end cleanly: its
 /// design is offered back. The writes run on a worker thread; the GUI thread only hands over bytes.
 #include <QByteArray>
 #include <QDateTime>

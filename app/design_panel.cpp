@@ -26,6 +26,7 @@
 namespace automode::studio {
 
 namespace {
+constexpr int kTraceIntervalMs = 500;  ///< the directory is re-read twice a second while the design runs
 QString file_safe(QString s) {
   s = s.trimmed();
   s.replace(QRegularExpression("[^A-Za-z0-9_-]+"), "_");
@@ -99,7 +100,7 @@ DesignPanel::DesignPanel(QWidget* parent) : QWidget(parent), runner_(new DesignR
   convergence_ = new views::ConvergencePlot;
   convergence_->setObjectName("convergence");
   trace_timer_ = new QTimer(this);
-  trace_timer_->setInterval(500);  // the directory is re-read twice a second while the design runs
+  trace_timer_->setInterval(kTraceIntervalMs);
   load_best_->setEnabled(false);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(start_);
@@ -268,16 +269,17 @@ void DesignPanel::began() {
   status_->setText(tr("%1 on %2 in %3").arg(QString::fromStdString(s.method), QString::fromStdString(s.task_name), runner_->dir()));
   trace_.setDirectory(runner_->dir());
   refreshTrace();
+  trace_timer_->setInterval(kTraceIntervalMs);
   trace_timer_->start();
   updateButtons();
 }
 
 void DesignPanel::ended() {
-  trace_timer_->stop();
-  // everything the design wrote, however much of the ledger is left to read
-  for (int k = 0; k < 1000 && (trace_.update() || !trace_.caughtUp()); ++k) {
-  }
+  // everything the design wrote: one bounded read now, the rest of a long ledger from the timer
+  // (refreshTrace stops it once caught up), so the window never freezes on a 200 000-run design
+  trace_timer_->setInterval(0);
   refreshTrace();
+  if (!trace_timer_->isActive() && !trace_.caughtUp()) trace_timer_->start();
   updateButtons();
 }
 
@@ -285,6 +287,7 @@ QString DesignPanel::currentBest() const { return QString::fromStdString(trace_.
 
 void DesignPanel::refreshTrace() {
   trace_.update();
+  if (!runner_->running() && trace_.caughtUp()) trace_timer_->stop();  // nothing more will come
   const bool max = maximises();
   auto f = [max](double cost) { return max ? -cost : cost; };
   views::ConvergenceData d;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/design/evostick.h"
+#include "core/util/csv.h"
 
 namespace automode::studio {
 
@@ -58,15 +59,8 @@ void DesignTrace::readLedger() {
     }
     // run,design_id,method,iteration,phase,task,instance,candidate,seed,score,cost,flags,wall_ms,version,n_sub,"design"
     std::vector<std::string> f;
-    size_t at = 0;
-    for (int k = 0; k < 15; ++k) {
-      const size_t comma = line.find(',', at);
-      if (comma == std::string::npos) return;
-      f.push_back(line.substr(at, comma - at));
-      at = comma + 1;
-    }
-    std::string design = line.substr(at);
-    if (design.size() >= 2 && design.front() == '"' && design.back() == '"') design = design.substr(1, design.size() - 2);
+    if (!split_csv_line(line, f) || f.size() < 16) return;  // malformed: the ledger reader's business (DesignJob refuses it)
+    std::string& design = f[15];
     try {
       const int iteration = std::stoi(f[3]);
       const int64_t candidate = std::stoll(f[7]);

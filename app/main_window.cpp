@@ -26,6 +26,7 @@
 
 #include "app/arena_panel.h"
 #include "app/controller_panel.h"
+#include "app/crash_recovery.h"
 #include "app/design_panel.h"
 #include "app/protocol_panel.h"
 #include "app/seed_test_result.h"
@@ -70,6 +71,10 @@ QStringList state_labels(const Design& design) {
 MainWindow::MainWindow(QWidget* parent, const QString& autosave_root)
     : QMainWindow(parent), autosaver_(std::make_unique<Autosaver>(autosave_root)) {
   prompt_ = [this](const QString& action, const QString& what) { return ask_unsaved_changes(this, action, what); };
+  recovery_question_ = [this](const QString& title, const QString& text) {
+    return QMessageBox::question(this, title, text, QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) ==
+           QMessageBox::Yes;
+  };
   // 1400×900, or the screen's available area on a smaller (laptop) screen
   const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1400, 900);
   resize(std::min(1400, avail.width()), std::min(900, avail.height()));
@@ -137,7 +142,12 @@ MainWindow::MainWindow(QWidget* parent, const QString& autosave_root)
             sessions_->setBudgetSeconds(budget_s);
             findChild<QDockWidget*>("sessionDock")->raise();
           });
-  connect(designs_, &DesignPanel::designLoaded, this, [this](const QString& text) { loadDesign(text); });
+  connect(designs_, &DesignPanel::designLoaded, this, [this](const QString& text) {
+    // an FSM replaces the editor's design; a network or a library only goes to the arena
+    const auto design = parse_design(text.trimmed().toStdString());
+    const bool replaces_editor = design && design->kind == Design::Kind::Fsm;
+    if (!replaces_editor || confirmDiscard(tr("Load the designed FSM"))) loadDesign(text);
+  });
   // the U-Human loop: a rebuilt controller is loaded and played at once
   connect(controllers_, &ControllerPanel::designRequested, this, [this](const QString& text) {
     findChild<QDockWidget*>("controllerDock")->raise();
@@ -173,7 +183,11 @@ MainWindow::MainWindow(QWidget* parent, const QString& autosave_root)
   updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // the children die after this object's members (the undo stack's clear() alone emits twice):
+  // none of their signals may reach this window's slots then
+  for (QObject* child : findChildren<QObject*>()) QObject::disconnect(child, nullptr, this, nullptr);
+}
 
 void MainWindow::buildDocks() {
   tasks_ = new TaskPanel;
@@ -284,6 +298,9 @@ void MainWindow::onDocumentChanged() {
     autosaver_->save(views::fsm_file_json(doc->fsm(), doc->positions()), editor_->currentFile());
   }
   max_autosave_us_ = std::max(max_autosave_us_, gui_time.nsecsElapsed() / 1000);
+  // the writer's last result (the write before this one): a failure is said where the user looks
+  const QString failed = autosaver_->lastError();
+  if (!failed.isEmpty()) statusBar()->showMessage(tr("Autosave failed: %1").arg(failed));
   updateTitle();
 }
 
@@ -477,37 +494,10 @@ bool MainWindow::resumeSessionRecord(const QString& path, QString* error) {
 }
 
 int MainWindow::offerRecovery() {
-  int recovered = 0;
-  for (const Autosaver::Orphan& orphan : Autosaver::orphans(QFileInfo(autosaver_->folder()).path())) {
-    const QString when = orphan.saved.toLocalTime().toString(Qt::TextDate);
-    if (!orphan.session_record.isEmpty() && QFileInfo::exists(orphan.session_record)) {
-      const auto answer = QMessageBox::question(
-          this, tr("Resume the C-Human session"),
-          tr("The studio did not close cleanly while a C-Human session was running (%1). Resume it with its "
-             "clock?").arg(orphan.session_record),
-          QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-      QString error;
-      if (answer == QMessageBox::Yes) {
-        if (resumeSessionRecord(orphan.session_record, &error)) ++recovered;
-        else QMessageBox::warning(this, tr("Resume the C-Human session"), error);
-      }
-    }
-    if (!orphan.fsm_json.isEmpty()) {
-      const QString from = orphan.original_file.isEmpty() ? tr("an unsaved design") : orphan.original_file;
-      const auto answer = QMessageBox::question(
-          this, tr("Recover the design"),
-          tr("The studio did not close cleanly. The design it was editing (%1) was autosaved at %2. Recover it?")
-              .arg(from, when),
-          QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-      QString error;
-      if (answer == QMessageBox::Yes) {
-        if (recoverDesign(orphan, &error)) ++recovered;
-        else QMessageBox::warning(this, tr("Recover the design"), error);
-      }
-    }
-    Autosaver::discard(orphan);
-  }
-  return recovered;
+  return offer_crash_recovery(*this, QFileInfo(autosaver_->folder()).path(), recovery_question_,
+                              [this](const QString& title, const QString& message) {
+                                statusBar()->showMessage(tr("%1: %2 (kept for the next start)").arg(title, message));
+                              });
 }
 
 QList<QPair<QString, QString>> MainWindow::shortcutList() const {

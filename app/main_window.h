@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/autosave.h"
+#include "app/crash_recovery.h"
 #include "app/unsaved_changes.h"
 #include "simulation/design.h"
 
@@ -82,9 +83,11 @@ class MainWindow : public QMainWindow {
   bool restoreLayout();
   /// the layout the window was built with, every dock shown
   void resetLayout();
-  /// designs and C-Human sessions that a crashed studio left behind, offered back one by one
-  /// (asks with message boxes); returns how many were recovered
+  /// designs and C-Human sessions that a crashed studio left behind, offered back
+  /// (app/crash_recovery.h); returns how many were recovered
   int offerRecovery();
+  /// the yes/no question offerRecovery asks (tests answer it)
+  void setRecoveryQuestion(RecoveryQuestion ask) { recovery_question_ = std::move(ask); }
   /// recovers one autosaved design into the editor (modified, with its original file as the file)
   bool recoverDesign(const Autosaver::Orphan& orphan, QString* error = nullptr);
   /// resumes a C-Human session left running: its task, its last FSM, its clock
@@ -131,6 +134,7 @@ class MainWindow : public QMainWindow {
   QMenu* view_ = nullptr;
   QString current_design_;
   UnsavedPrompt prompt_;
+  RecoveryQuestion recovery_question_;
   std::unique_ptr<Autosaver> autosaver_;
   QByteArray default_state_;  ///< the dock layout as built, for View → Reset layout
   bool layout_restored_ = false;

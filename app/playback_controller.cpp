@@ -32,6 +32,7 @@ bool PlaybackController::load(std::shared_ptr<const World> world, std::shared_pt
                               QString* error) {
   const bool was_playing = playing_.load();
   stopThread();
+  ++load_serial_;  // the run thread is gone: nothing queued by it belongs to what comes now
   playing_ = false;
   if (was_playing) emit playingChanged(false);
   auto sim = Simulation::create(*world, *design, seed);
@@ -133,7 +134,8 @@ void PlaybackController::advance(bool single) {
     playing_ = false;
     failure_ = QString::fromStdString("seed " + std::to_string(seed_) + ": " + sim_->failure());
     const QString message = failure_;
-    QMetaObject::invokeMethod(this, [this, message] {
+    QMetaObject::invokeMethod(this, [this, message, run = load_serial_.load()] {
+      if (run != load_serial_) return;  // another run was loaded meanwhile: this one's end is stale
       emit playingChanged(false);
       emit runFailed(message);
     }, Qt::QueuedConnection);
@@ -156,7 +158,8 @@ void PlaybackController::advance(bool single) {
     final_score_ = latest_.objective;
     last_play_s_ = seconds_since(play_started_);
     const double score = final_score_.load();
-    QMetaObject::invokeMethod(this, [this, score] {
+    QMetaObject::invokeMethod(this, [this, score, run = load_serial_.load()] {
+      if (run != load_serial_) return;  // reset or reloaded before this arrived: not the shown run's score
       emit playingChanged(false);
       emit runFinished(score);
     }, Qt::QueuedConnection);

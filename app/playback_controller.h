@@ -127,6 +127,7 @@ class PlaybackController : public QObject {
   QString failure_;  ///< guarded by mutex_
   std::chrono::steady_clock::time_point play_started_;
   std::atomic<int> tick_{0};
+  std::atomic<int> load_serial_{0};   ///< bumped by every load(): queued ends of older runs are dropped
   std::atomic<int> pacing_epoch_{0};  ///< bumped when speed or play state changes: restart pacing
   views::ArenaSnapshot latest_;
   PlaybackHistory history_;

@@ -223,11 +223,13 @@ class Runner {
           }
           log.event({{"event", "design_start"}, {"method", m.name}, {"task", t.key}, {"dir", "designs/" + name}});
           ThreadedRunEvaluator threads(*worlds_.at(t.key), std::max(1, o_.jobs));
+          // chunked only when it can be cancelled (the studio): the CLI hands whole batches to its threads
           static const std::atomic<bool> never{false};
-          StoppableEvaluator stoppable(threads, o_.cancel ? *o_.cancel : never, static_cast<size_t>(2 * std::max(1, o_.jobs)));
+          StoppableEvaluator stoppable(threads, o_.cancel ? *o_.cancel : never, static_cast<size_t>(8 * std::max(1, o_.jobs)));
+          RunEvaluator& evaluator = o_.cancel ? static_cast<RunEvaluator&>(stoppable) : threads;
           Expected<DesignResult> result = Error{""};
           try {
-            result = job->run(stoppable, [&](const DesignProgress& p) { report({"design", done, summary_.designs_total, label, &p}); });
+            result = job->run(evaluator, [&](const DesignProgress& p) { report({"design", done, summary_.designs_total, label, &p}); });
           } catch (const DesignStopped&) {
             log.event({{"event", "design_cancelled"}, {"method", m.name}, {"task", t.key}});
             summary_.cancelled = true;

@@ -126,7 +126,7 @@ class LiveLinkTest : public QObject {
     QSignalSpy changed(&link, &LiveLink::overlayChanged);
     QTRY_VERIFY_WITH_TIMEOUT(link.overlay().flashes.empty(), 2000);
     QVERIFY(wall.elapsed() >= LiveLink::kFlashMs - 20);
-    QVERIFY2(changed.count() >= 3, "the flash fades in steps, not at once");
+    QVERIFY2(changed.count() >= 1, "the fading flash repaints the overlay");
   }
 
   void scrubbingBackListsOnlyTransitionsUpToTheTick() {

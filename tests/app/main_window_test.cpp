@@ -8,6 +8,7 @@
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <algorithm>
 #include <thread>
 #include <QUndoStack>
 #include <QtTest>
@@ -408,6 +409,56 @@ class MainWindowTest : public QObject {
     QVERIFY(summary.ok());
     QCOMPARE(summary->resumes, 1);
     QCOMPARE(QString::fromStdString(summary->submitted_fsm), edited);
+  }
+
+  // item 2: two crashed studios: one design comes back per start, the other waits; No discards,
+  // an unreadable autosave is kept
+  void crashedStudiosAreOfferedOneDesignPerStart() {
+    QTemporaryDir dir;
+    const QString root = dir.filePath("autosave");
+    const Pfsm one = read_fsm("--nstates 1 --s0 0 --rwm0 50")->fsm;
+    const Pfsm two = read_fsm("--nstates 1 --s0 1")->fsm;
+    for (const Pfsm& fsm : {one, two}) {
+      Autosaver crashed(root);
+      crashed.save(views::fsm_file_json(fsm, {QPointF(0, 0)}), {});
+      crashed.flush();
+      crashed.keepFolder();  // as a studio that ended without its clean close
+    }
+    QCOMPARE(Autosaver::orphans(root).size(), 2);
+    const QStringList expected = {QString::fromStdString(write_fsm(one)), QString::fromStdString(write_fsm(two))};
+    QStringList recovered;
+    for (int start = 0; start < 2; ++start) {
+      auto w = baseline_window(root);
+      QVERIFY(w);
+      int asked = 0;
+      w->setRecoveryQuestion([&](const QString&, const QString&) { return ++asked > 0; });
+      QCOMPARE(w->offerRecovery(), 1);
+      QCOMPARE(asked, 1);
+      QVERIFY(w->editor()->isModified());
+      recovered << w->editor()->canonical();
+      QCOMPARE(Autosaver::orphans(root).size(), 1 - start);
+    }
+    std::sort(recovered.begin(), recovered.end());
+    QStringList sorted = expected;
+    std::sort(sorted.begin(), sorted.end());
+    QCOMPARE(recovered, sorted);
+
+    {
+      Autosaver crashed(root);
+      crashed.save("{ not json", {});
+      crashed.flush();
+      crashed.keepFolder();
+    }
+    {
+      auto w = baseline_window(root);
+      QVERIFY(w);
+      w->setRecoveryQuestion([](const QString&, const QString&) { return true; });
+      QCOMPARE(w->offerRecovery(), 0);
+      QCOMPARE(Autosaver::orphans(root).size(), 1);  // kept: nothing was lost by a failed recovery
+      w->setRecoveryQuestion([](const QString&, const QString&) { return false; });
+      QCOMPARE(w->offerRecovery(), 0);
+      QVERIFY(Autosaver::orphans(root).isEmpty());  // declined: removed
+    }
   }
 
   // the child of aKilledStudioIsRecovered: edits, starts a session, says so, and waits to be killed
