@@ -138,6 +138,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Autosaver> autosaver_;
   QByteArray default_state_;  ///< the dock layout as built, for View → Reset layout
   bool layout_restored_ = false;
+  static constexpr int kLayoutVersion = 1;  ///< bumped when the docks change, so an old saved layout is ignored
   qint64 max_autosave_us_ = 0;
 };
 

@@ -1,11 +1,7 @@
 #include "views/fsm_canvas.h"
 
 #include <QApplication>
-#include <QClipboard>
-#include <QContextMenuEvent>
 #include <QCursor>
-#include <QDragEnterEvent>
-#include <QDropEvent>
 #include <QFontMetricsF>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsLineItem>
@@ -15,8 +11,6 @@
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
 #include <QKeyEvent>
-#include <QMenu>
-#include <QMimeData>
 #include <QMouseEvent>
 #include <QPainterPathStroker>
 #include <QScrollBar>
@@ -27,7 +21,6 @@
 #include <memory>
 
 #include "core/modules/module_registry.h"
-#include "views/fsm_clipboard.h"
 #include "views/fsm_defaults.h"
 #include "views/fsm_document.h"
 #include "views/fsm_edge_geometry.h"
@@ -35,6 +28,7 @@
 #include "views/fsm_layout.h"
 #include "views/fsm_node_size.h"
 #include "views/fsm_palette.h"
+#include "views/point_bounds.h"
 #include "views/state_colours.h"
 
 namespace automode::views {
@@ -46,7 +40,6 @@ constexpr int kKindKey = 0, kStateKey = 1, kEdgeKey = 2;
 constexpr int kNodeKind = 1, kEdgeKind = 2;
 
 constexpr double kFreeSpacing = 220;
-const QPointF kDuplicateOffset(40, 90);  // below and a little right of the original: clear of its node
 const QColor kEdgeColour(70, 70, 70);
 const QColor kSelectionColour(0, 0, 0);
 
@@ -81,12 +74,6 @@ QGraphicsSimpleTextItem* centred_text(const QString& text, const QFont& font, co
   const QRectF r = item->boundingRect();
   item->setPos(centre - r.center());
   return item;
-}
-
-QRectF bounds_of(const QVector<QPointF>& points) {
-  QRectF r;
-  for (const QPointF& p : points) r = r.isNull() ? QRectF(p, QSizeF(0, 0)) : r.united(QRectF(p, QSizeF(0, 0)));
-  return r;
 }
 
 }  // namespace
@@ -283,181 +270,6 @@ void FsmCanvas::drawForeground(QPainter* painter, const QRectF& rect) {
 
 // ---- selection
 
-bool FsmCanvas::isSelected(int state) const {
-  return state >= 0 && (state == selected_state_ || also_selected_.contains(state));
-}
-
-QVector<int> FsmCanvas::selectedStates() const {
-  if (selected_state_ < 0 || selected_edge_ >= 0) return {};
-  QVector<int> states = also_selected_;
-  states.push_back(selected_state_);
-  std::sort(states.begin(), states.end());
-  return states;
-}
-
-void FsmCanvas::emitSelection() {
-  if (selected_state_ < 0) emit selectionCleared();
-  else if (selected_edge_ >= 0) emit edgeSelected(selected_state_, selected_edge_);
-  else emit stateSelected(selected_state_);
-}
-
-void FsmCanvas::selectState(int state) {
-  if (state < 0 || state >= document_->stateCount()) return clearSelection();
-  selected_state_ = state;
-  selected_edge_ = -1;
-  also_selected_.clear();
-  rebuild();
-  emit stateSelected(state);
-}
-
-void FsmCanvas::selectEdge(int state, int edge) {
-  if (state < 0 || state >= document_->stateCount() || edge < 0 ||
-      edge >= static_cast<int>(document_->fsm().states[state].edges.size()))
-    return clearSelection();
-  selected_state_ = state;
-  selected_edge_ = edge;
-  also_selected_.clear();
-  rebuild();
-  emit edgeSelected(state, edge);
-}
-
-void FsmCanvas::clearSelection() {
-  const bool had = selected_state_ >= 0;
-  selected_state_ = selected_edge_ = -1;
-  also_selected_.clear();
-  if (had) rebuild();
-  emit selectionCleared();
-}
-
-void FsmCanvas::toggleState(int state) {
-  if (state < 0 || state >= document_->stateCount()) return;
-  if (selected_edge_ >= 0 || selected_state_ < 0) return selectState(state);
-  if (isSelected(state)) {
-    QVector<int> rest = selectedStates();
-    rest.removeAll(state);
-    selected_state_ = rest.isEmpty() ? -1 : rest.takeLast();
-    also_selected_ = rest;
-  } else {
-    also_selected_.push_back(selected_state_);
-    selected_state_ = state;
-  }
-  rebuild();
-  emitSelection();
-}
-
-void FsmCanvas::selectAll() {
-  const int n = document_->stateCount();
-  if (n == 0) return;
-  also_selected_.clear();
-  for (int i = 0; i < n - 1; ++i) also_selected_.push_back(i);
-  selected_state_ = n - 1;
-  selected_edge_ = -1;
-  rebuild();
-  emit stateSelected(selected_state_);
-}
-
-bool FsmCanvas::deleteSelection() {
-  const int state = selected_state_, edge = selected_edge_;
-  if (state < 0) return false;
-  const QVector<int> states = selectedStates();
-  clearSelection();
-  if (edge >= 0) return document_->removeEdge(state, edge);
-  return states.size() == 1 ? document_->removeState(state) : document_->removeStates(states);
-}
-
-void FsmCanvas::documentChanged() {
-  const Pfsm& fsm = document_->fsm();
-  const int n = static_cast<int>(fsm.states.size());
-  // a change of the structure under the selection makes its indices mean something else
-  bool stale = false;
-  if (selected_state_ >= 0) {
-    stale = n != drawn_states_ || selected_state_ >= n;
-    if (!stale && selected_edge_ >= 0) {
-      const int edges = static_cast<int>(fsm.states[selected_state_].edges.size());
-      stale = edges != drawn_edges_.value(selected_state_, -1) || selected_edge_ >= edges;
-    }
-  }
-  if (drag_ != Drag::None && (drag_state_ >= n)) cancelDrag();
-  if (stale) {
-    selected_state_ = selected_edge_ = -1;
-    also_selected_.clear();
-    emit selectionCleared();
-  }
-  rebuild();
-  updateSceneRect();
-}
-
-// ---- clipboard
-
-bool FsmCanvas::copySelection() {
-  const QVector<int> states = selectedStates();
-  if (states.isEmpty()) {
-    emit message(tr("Copy: select one or more states first (Ctrl+click adds a state to the selection)"));
-    return false;
-  }
-  const FsmClip clip = copy_states(document_->fsm(), document_->positions(), states, document_->id());
-  QGuiApplication::clipboard()->setMimeData(clip_mime_data(clip));
-  return true;
-}
-
-bool FsmCanvas::pasteClip(const QMimeData* data, std::optional<QPointF> at, QPointF offset) {
-  QString error;
-  const std::optional<FsmClip> clip = read_clip(data, &error);
-  if (!clip) {
-    emit message(tr("Paste: %1").arg(error));
-    return false;
-  }
-  const bool same = !clip->source.isEmpty() && clip->source == document_->id();
-  if (at) {
-    offset = *at - bounds_of(clip->positions).center();
-  } else if (!same || offset.isNull()) {
-    // beside the graph: the group's left edge where freePosition would put a state
-    const QRectF group = bounds_of(clip->positions);
-    const QRectF graph = bounds_of(document_->positions());
-    offset = document_->stateCount() == 0 ? -group.topLeft()
-                                          : QPointF(freePosition().x(), graph.top()) - group.topLeft();
-  }
-  const int before = document_->stateCount();
-  const PastedStates pasted = paste_states(*clip, before, same, offset);
-  const QString what = pasted.states.size() == 1 ? tr("Paste a state") : tr("Paste %1 states").arg(pasted.states.size());
-  if (!document_->appendStates(pasted.states, pasted.positions, what)) return false;
-  // the copies become the selection
-  also_selected_.clear();
-  for (int i = before; i < document_->stateCount() - 1; ++i) also_selected_.push_back(i);
-  selected_state_ = document_->stateCount() - 1;
-  selected_edge_ = -1;
-  rebuild();
-  emit stateSelected(selected_state_);
-  if (pasted.dropped > 0)
-    emit message(tr("Paste: %n transition(s) to states that were not copied left out (they belong to another design)",
-                    nullptr, pasted.dropped));
-  return true;
-}
-
-bool FsmCanvas::paste(std::optional<QPointF> at) {
-  return pasteClip(QGuiApplication::clipboard()->mimeData(), at, QPointF());
-}
-
-bool FsmCanvas::pasteAtCursor() {
-  const QPoint cursor = viewport()->mapFromGlobal(QCursor::pos());
-  if (viewport()->rect().contains(cursor) && underMouse()) return paste(mapToScene(cursor));
-  return paste();
-}
-
-bool FsmCanvas::duplicateSelection() {
-  const QVector<int> states = selectedStates();
-  if (states.isEmpty()) {
-    emit message(tr("Duplicate: select one or more states first"));
-    return false;
-  }
-  // through a private QMimeData, not the clipboard: duplicating leaves what the user copied alone
-  const FsmClip clip = copy_states(document_->fsm(), document_->positions(), states, document_->id());
-  std::unique_ptr<QMimeData> data(clip_mime_data(clip));
-  return pasteClip(data.get(), std::nullopt, kDuplicateOffset);
-}
-
-// ---- view
-
 double FsmCanvas::zoom() const { return transform().m11(); }
 
 void FsmCanvas::setZoom(double zoom) {
@@ -614,103 +426,6 @@ void FsmCanvas::mouseDoubleClickEvent(QMouseEvent* event) {
   cancelDrag();
   if (hitAt(event->pos()).state >= 0) return;
   if (document_->addState(current_behaviour_, mapToScene(event->pos()))) selectState(document_->stateCount() - 1);
-}
-
-void FsmCanvas::contextMenuEvent(QContextMenuEvent* event) {
-  event->accept();
-  if (event->reason() == QContextMenuEvent::Mouse) return;  // the right button's release opens it
-  // the menu key: at the selected node, else at the middle of the view
-  QPoint at = viewport()->rect().center();
-  if (selected_state_ >= 0 && selected_edge_ < 0) at = mapFromScene(document_->position(selected_state_));
-  else if (selected_state_ >= 0) at = mapFromScene(edgePoint(selected_state_, selected_edge_));
-  showContextMenu(at);
-}
-
-void FsmCanvas::showContextMenu(const QPoint& view_pos) {
-  std::unique_ptr<QMenu> menu(contextMenuAt(view_pos, this));
-  menu->exec(viewport()->mapToGlobal(view_pos));
-}
-
-QMenu* FsmCanvas::contextMenuAt(const QPoint& view_pos, QWidget* parent) {
-  auto* menu = new QMenu(parent);
-  const Hit hit = hitAt(view_pos);
-  const QPointF at = mapToScene(view_pos);
-  const Pfsm& fsm = document_->fsm();
-  if (hit.state < 0) {
-    for (const ModuleSpec& b : behaviours()) {
-      const int id = b.id;
-      QAction* add = menu->addAction(tr("Add %1 here").arg(qstr(b.label)), this, [this, id, at] {
-        if (document_->addState(id, at)) selectState(document_->stateCount() - 1);
-      });
-      add->setEnabled(document_->stateCount() < kMaxStates);
-    }
-    menu->addSeparator();
-    const QMimeData* data = QGuiApplication::clipboard()->mimeData();
-    menu->addAction(tr("Paste here"), this, [this, at] { paste(at); })
-        ->setEnabled(data && (data->hasFormat(kStatesMimeType) || data->hasText()));
-    menu->addAction(tr("Select all"), this, &FsmCanvas::selectAll)->setEnabled(document_->stateCount() > 0);
-    menu->addAction(tr("Fit to view"), this, &FsmCanvas::fitGraph)->setEnabled(document_->stateCount() > 0);
-    return menu;
-  }
-  if (hit.edge >= 0) {
-    const int s = hit.state, e = hit.edge;
-    if (selected_state_ != s || selected_edge_ != e) selectEdge(s, e);
-    QMenu* conditions_menu = menu->addMenu(tr("Condition"));
-    for (const ModuleSpec& c : conditions()) {
-      const int id = c.id;
-      QAction* a = conditions_menu->addAction(qstr(c.label), this, [this, s, e, id] { document_->setCondition(s, e, id); });
-      a->setCheckable(true);
-      a->setChecked(fsm.states[s].edges[e].condition == id);
-    }
-    menu->addSeparator();
-    menu->addAction(tr("Delete transition"), this, [this, s, e] {
-      clearSelection();
-      document_->removeEdge(s, e);
-    });
-    return menu;
-  }
-  const int s = hit.state;
-  if (!isSelected(s) || selected_edge_ >= 0) selectState(s);
-  const int count = static_cast<int>(selectedStates().size());
-  menu->addAction(tr("Make initial"), this, [this, s] {
-    if (document_->makeInitial(s)) selectState(0);
-  })->setEnabled(s != 0);
-  QMenu* targets = menu->addMenu(tr("Add transition to"));
-  for (int t = 0; t < static_cast<int>(fsm.states.size()); ++t) {
-    if (t == s) continue;  // no self-loops in the design space
-    targets->addAction(state_label(fsm, t), this, [this, s, t] {
-      if (document_->addEdge(s, t, current_condition_))
-        selectEdge(s, static_cast<int>(document_->fsm().states[s].edges.size()) - 1);
-    });
-  }
-  targets->setEnabled(!targets->isEmpty() && static_cast<int>(fsm.states[s].edges.size()) < kMaxEdges);
-  menu->addSeparator();
-  menu->addAction(count > 1 ? tr("Duplicate %1 states").arg(count) : tr("Duplicate"), this,
-                  &FsmCanvas::duplicateSelection);
-  menu->addAction(count > 1 ? tr("Copy %1 states").arg(count) : tr("Copy"), this, &FsmCanvas::copySelection);
-  menu->addAction(count > 1 ? tr("Delete %1 states").arg(count) : tr("Delete"), this, &FsmCanvas::deleteSelection);
-  return menu;
-}
-
-void FsmCanvas::dragEnterEvent(QDragEnterEvent* event) {
-  if (event->mimeData()->hasFormat(kBehaviourMimeType)) event->acceptProposedAction();
-  else event->ignore();
-}
-
-void FsmCanvas::dragMoveEvent(QDragMoveEvent* event) {
-  if (event->mimeData()->hasFormat(kBehaviourMimeType)) event->acceptProposedAction();
-  else event->ignore();
-}
-
-void FsmCanvas::dropEvent(QDropEvent* event) {
-  if (!event->mimeData()->hasFormat(kBehaviourMimeType)) return event->ignore();
-  bool ok = false;
-  const int behaviour = event->mimeData()->data(kBehaviourMimeType).toInt(&ok);
-  if (!ok) return event->ignore();
-  event->acceptProposedAction();
-  // the state's centre where the behaviour was dropped
-  if (document_->addState(behaviour, mapToScene(event->position().toPoint())))
-    selectState(document_->stateCount() - 1);
 }
 
 void FsmCanvas::resizeEvent(QResizeEvent* event) {
