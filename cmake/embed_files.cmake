@@ -1,6 +1,16 @@
-# Writes OUTPUT: a C++ file defining automode::embedded_task_files(), one entry per JSON file of INPUT_DIR.
-file(GLOB INPUTS ${INPUT_DIR}/*.json)
-set(body "#include \"tasks/embedded_task_files.h\"\nnamespace automode {\nstd::span<const EmbeddedFile> embedded_task_files() {\n  static const EmbeddedFile files[] = {\n")
+# Writes OUTPUT: a C++ file defining automode::FUNCTION(), one EmbeddedFile entry per file of INPUT_DIR
+# matching PATTERN. Defaults: the task files (embedded_task_files, *.json, tasks/embedded_task_files.h).
+if(NOT DEFINED FUNCTION)
+  set(FUNCTION embedded_task_files)
+endif()
+if(NOT DEFINED PATTERN)
+  set(PATTERN *.json)
+endif()
+if(NOT DEFINED HEADER)
+  set(HEADER tasks/embedded_task_files.h)
+endif()
+file(GLOB INPUTS ${INPUT_DIR}/${PATTERN})
+set(body "#include \"${HEADER}\"\nnamespace automode {\nstd::span<const EmbeddedFile> ${FUNCTION}() {\n  static const EmbeddedFile files[] = {\n")
 list(SORT INPUTS)
 foreach(f IN LISTS INPUTS)
   file(READ ${f} content)

@@ -1,7 +1,17 @@
 file(GLOB_RECURSE CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER CLI_SOURCES EXCLUDE REGEX "/controller_host/")
 find_package(MPI REQUIRED COMPONENTS CXX)
-add_executable(automode ${CLI_SOURCES})
+# resources/bench (the --mix sample and its provenance, the --scores suite) are compiled in
+file(GLOB BENCH_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/bench/*)
+set(EMBEDDED_BENCH_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_bench_files.cpp)
+add_custom_command(
+  OUTPUT ${EMBEDDED_BENCH_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${EMBEDDED_BENCH_CPP} -DINPUT_DIR=${PROJECT_SOURCE_DIR}/resources/bench
+          -DPATTERN=* -DFUNCTION=embedded_bench_files -DHEADER=headless/commands/bench_resources.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${BENCH_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding bench files")
+add_executable(automode ${CLI_SOURCES} ${EMBEDDED_BENCH_CPP})
 # automode_views: the study report's painters (study analyze renders them offscreen)
 target_link_libraries(automode PRIVATE automode_simulation automode_views CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::GRAPHVIZ MPI::MPI_CXX)
 # where `automode controller new` finds the in-tree SDK header for the skeleton's CMakeLists.txt

@@ -6,6 +6,8 @@
 
 #include "headless/cli_error.h"
 #include "headless/command.h"
+#include "headless/commands/bench_mix.h"
+#include "headless/commands/bench_scores.h"
 #include "headless/design_input.h"
 #include "headless/evaluation_report.h"
 #include "simulation/simulation_options.h"
@@ -21,6 +23,8 @@ struct BenchOptions {
   int jobs = 1;
   bool json = false;
   bool penetration = false;
+  bool mix = false;
+  bool scores = false;
 };
 
 struct BenchRow {
@@ -99,47 +103,112 @@ void print_row(const BenchRow& r) {
               r.pen.max_robot_robot * 1000, r.pen.max_robot_static * 1000, r.box2d_tick_fraction * 100);
 }
 
+std::vector<std::string> bench_tasks(const std::string& task) {
+  if (!task.empty()) return {task};
+  return {"sca", "lcn", "cfa", "spc", "aac", "aggregation", "foraging"};
+}
+
+int run_bench(const BenchOptions& o, const DesignInput& design, int runs) {
+  nlohmann::json out{{"version", AUTOMODE_VERSION},
+                     {"jobs", o.jobs},
+                     {"physics", physics_settings_json(SimulationOptions{})},
+                     {"tasks", nlohmann::json::array()}};
+  std::vector<BenchRow> rows;
+  if (o.penetration) {
+    const TaskDefinition sca = load_task("sca");
+    for (const char* fsm : {"--nstates 1 --s0 0 --rwm0 50", "--nstates 1 --s0 4 --att0 5"}) {
+      DesignInput in;
+      in.fsm = fsm;
+      rows.push_back(bench_one(sca, load_design(in), runs, o.jobs, 1));
+    }
+  } else {
+    LoadedDesign d = load_design(design, kF4Fsm);
+    for (const auto& name : bench_tasks(o.task)) rows.push_back(bench_one(load_task(name), d, runs, o.jobs, 1));
+  }
+  for (const auto& r : rows) out["tasks"].push_back(row_json(r));
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    for (const auto& r : rows) print_row(r);
+  }
+  return kExitOk;
+}
+
+bool has_design(const DesignInput& d) {
+  return !d.design_file.empty() || !d.fsm.empty() || !d.fsm_file.empty() || !d.weights.empty() ||
+         !d.weights_file.empty() || !d.controller.empty();
+}
+
 }  // namespace
 
 void register_bench(CLI::App& app, Action& action) {
-  auto* c = app.add_subcommand("bench", "benchmark evaluations: ms per evaluation, real-time factor, contact accuracy");
+  auto* c = app.add_subcommand("bench", "benchmark evaluations: ms per evaluation, real-time factor, contact accuracy, throughput on design work (--mix), score distributions (--scores, --compare)");
   auto o = std::make_shared<BenchOptions>();
   auto design = std::make_shared<DesignInput>();
+  auto scores = std::make_shared<ScoresOptions>();
+  auto compare = std::make_shared<CompareOptions>();
+  auto generate = std::make_shared<MixGenerateOptions>();
+  auto compare_files = std::make_shared<std::vector<std::string>>();
   c->add_option("--task", o->task, "one task (default: the seven tasks of the paper and Vanilla)");
   add_design_options(c, *design);
-  c->add_option("--runs", o->runs, "runs per task (seeds 1..N)")->check(CLI::Range(1, 100000));
+  auto* runs = c->add_option("--runs", o->runs,
+                             "runs per task: seeds 1..N (default 20; --penetration 100; --mix 400, run k being PFSM k "
+                             "mod 400 on seed 1 + k div 400; --scores 100 per FSM)")
+                   ->check(CLI::Range(1, 100000));
   c->add_option("--jobs", o->jobs, "worker threads (default 1, for clean per-run timings)")->check(CLI::Range(1, 1024));
   c->add_flag("--json", o->json, "print JSON");
-  c->add_flag("--penetration", o->penetration,
+  auto* penetration = c->add_flag("--penetration", o->penetration,
               "the contact-accuracy benchmark of robot-model.md §11: 100 seeds in SCA, exploration and dense attraction");
-  c->callback([&action, o, design] {
-    action = [o, design] {
-      nlohmann::json out{{"version", AUTOMODE_VERSION},
-                         {"jobs", o->jobs},
-                         {"physics", physics_settings_json(SimulationOptions{})},
-                         {"tasks", nlohmann::json::array()}};
-      std::vector<BenchRow> rows;
-      if (o->penetration) {
-        const TaskDefinition sca = load_task("sca");
-        for (const char* fsm : {"--nstates 1 --s0 0 --rwm0 50", "--nstates 1 --s0 4 --att0 5"}) {
-          DesignInput in;
-          in.fsm = fsm;
-          rows.push_back(bench_one(sca, load_design(in), o->runs == 20 ? 100 : o->runs, o->jobs, 1));
-        }
-      } else {
-        LoadedDesign d = load_design(*design, kF4Fsm);
-        std::vector<std::string> names;
-        if (!o->task.empty()) names.push_back(o->task);
-        else names = {"sca", "lcn", "cfa", "spc", "aac", "aggregation", "foraging"};
-        for (const auto& name : names) rows.push_back(bench_one(load_task(name), d, o->runs, o->jobs, 1));
+  auto* mix = c->add_flag("--mix", o->mix,
+                          "throughput on the PFSMs a design evaluates (resources/bench/mix.csv: 200 uniform samples, "
+                          "200 late Chocolate candidates): evaluations per second per core, ms/eval");
+  auto* score_flag = c->add_flag("--scores", o->scores,
+                                 "per-run scores of the FSM suite on each task, as CSV task,fsm_id,seed,score (seeds 1..runs)");
+  c->add_option("--fsm-list", scores->fsm_list, "--scores: an id,source,fsm CSV (default: resources/bench/scores-suite.csv)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--out", scores->out, "--scores: the CSV to write (atomically, with OUT.json beside it; default: stdout)");
+  auto* compare_opt = c->add_option("--compare", *compare_files,
+                                    "BEFORE.csv AFTER.csv: per task and FSM the medians, their change and the Mann-Whitney "
+                                    "p; exit 1 when a median moves more than the tolerance or p < alpha")
+                          ->expected(2);
+  c->add_option("--median-tolerance", compare->median_tolerance, "--compare: largest relative median change (default 0.02)")
+      ->check(CLI::Range(0.0, 1.0));
+  c->add_option("--alpha", compare->alpha, "--compare: a p-value below it fails (default 0.01)")->check(CLI::Range(0.0, 1.0));
+  // regenerates resources/bench/mix.csv (tools/make_bench_mix.sh); not for everyday use
+  auto* gen = c->add_option("--mix-generate", generate->out_dir, "write DIR/mix.csv and DIR/mix.json")->group("");
+  c->add_option("--mix-seed", generate->seed, "sampler seed")->group("");
+  c->add_option("--mix-ledger", generate->ledgers, "a Chocolate design's evaluations.csv")->group("");
+  c->add_option("--mix-sampled", generate->sampled, "uniform samples")->group("")->check(CLI::Range(1, 100000));
+  c->add_option("--mix-designed", generate->designed, "late-iteration candidates")->group("")->check(CLI::Range(0, 100000));
+  for (const char* name : {"--fsm-list", "--out"}) c->get_option(name)->needs(score_flag);
+  for (const char* name : {"--median-tolerance", "--alpha"}) c->get_option(name)->needs(compare_opt);
+  for (const char* name : {"--mix-seed", "--mix-ledger", "--mix-sampled", "--mix-designed"}) c->get_option(name)->needs(gen);
+  penetration->excludes(mix)->excludes(score_flag)->excludes(compare_opt)->excludes(gen);
+  mix->excludes(score_flag)->excludes(compare_opt)->excludes(gen);
+  score_flag->excludes(compare_opt)->excludes(gen);
+  compare_opt->excludes(gen);
+  c->callback([&action, o, design, scores, compare, generate, compare_files, runs] {
+    const bool explicit_runs = runs->count() > 0;
+    action = [o, design, scores, compare, generate, compare_files, explicit_runs] {
+      if ((o->mix || o->scores || o->penetration || !compare_files->empty() || !generate->out_dir.empty()) &&
+          has_design(*design))
+        throw UsageError("bench: --fsm and the other design options go with the plain benchmark; "
+                         "--penetration, --mix and --scores bring their own FSMs (--scores takes --fsm-list)");
+      if (!generate->out_dir.empty()) return generate_mix(*generate);
+      if (!compare_files->empty()) {
+        compare->before = (*compare_files)[0];
+        compare->after = (*compare_files)[1];
+        compare->json = o->json;
+        return compare_scores(*compare);
       }
-      for (const auto& r : rows) out["tasks"].push_back(row_json(r));
-      if (o->json) {
-        std::cout << out.dump(2) << "\n";
-      } else {
-        for (const auto& r : rows) print_row(r);
+      if (o->mix) return run_mix(bench_tasks(o->task), explicit_runs ? o->runs : kMixDefaultRuns, o->jobs, o->json);
+      if (o->scores) {
+        scores->tasks = bench_tasks(o->task);
+        scores->runs = explicit_runs ? o->runs : kScoresDefaultRuns;
+        scores->jobs = o->jobs;
+        return run_scores(*scores);
       }
-      return kExitOk;
+      return run_bench(*o, *design, explicit_runs ? o->runs : o->penetration ? 100 : 20);
     };
   });
 }
