@@ -142,7 +142,9 @@ bool has_design(const DesignInput& d) {
 }  // namespace
 
 void register_bench(CLI::App& app, Action& action) {
-  auto* c = app.add_subcommand("bench", "benchmark evaluations: ms per evaluation, real-time factor, contact accuracy, throughput on design work (--mix), score distributions (--scores, --compare)");
+  auto* c = app.add_subcommand("bench",
+                               "benchmark evaluations: ms per evaluation, real-time factor, contact accuracy, "
+                               "throughput on design work (--mix), score distributions (--scores, --compare)");
   auto o = std::make_shared<BenchOptions>();
   auto design = std::make_shared<DesignInput>();
   auto scores = std::make_shared<ScoresOptions>();

@@ -1,5 +1,7 @@
 #include "headless/commands/bench_mix.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -30,6 +32,14 @@ constexpr const char* kMixProvenance = "mix.json";
 // "sampled" or "designed": the first word of a listed FSM's source
 std::string source_kind(const ListedFsm& f) { return f.source.substr(0, f.source.find(' ')); }
 
+// user + system CPU seconds of the whole process so far (every thread)
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 double mean_of(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;
@@ -40,6 +50,7 @@ struct MixRow {
   std::string task;
   int runs = 0;
   double wall_s = 0;
+  double cpu_s = 0;  // CPU time of the batch: robust to other processes sharing the cores
   double ms_median = 0, ms_mean = 0;
   std::map<std::string, std::pair<double, int>> ms_mean_by_kind;  // kind → (mean ms, runs)
   double evaluations_per_second = 0;
@@ -62,14 +73,17 @@ MixRow mix_one(const TaskDefinition& task, const std::vector<ListedFsm>& sample,
   ProgressBar bar("bench --mix " + task.id, runs);
   int done = 0;
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
   // the batch goes through the evaluator a design uses: each distinct string parsed once per batch
   const auto outcomes = evaluator.run(batch, [&](size_t, const RunOutcome&) { bar.update(++done); });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = process_cpu_seconds() - cpu_start;
   bar.finish();
   MixRow row;
   row.task = task.id;
   row.runs = runs;
   row.wall_s = wall;
+  row.cpu_s = cpu;
   std::vector<double> ms;
   std::map<std::string, std::vector<double>> by_kind;
   for (size_t k = 0; k < outcomes.size(); ++k) {
@@ -93,6 +107,8 @@ nlohmann::json mix_row_json(const MixRow& r) {
   return {{"task", r.task},
           {"runs", r.runs},
           {"wall_s", r.wall_s},
+          {"cpu_s", r.cpu_s},
+          {"evaluations_per_cpu_second", r.cpu_s > 0 ? r.runs / r.cpu_s : 0.0},
           {"ms_per_evaluation", {{"median", r.ms_median}, {"mean", r.ms_mean}}},
           {"evaluations_per_second", r.evaluations_per_second},
           {"evaluations_per_second_per_core", r.per_core},
@@ -100,8 +116,9 @@ nlohmann::json mix_row_json(const MixRow& r) {
 }
 
 void print_mix_row(const MixRow& r) {
-  std::printf("%-12s %5d runs  %7.1f eval/s per core (%7.1f eval/s)  ms/eval median %6.2f mean %6.2f", r.task.c_str(),
-              r.runs, r.per_core, r.evaluations_per_second, r.ms_median, r.ms_mean);
+  std::printf("%-12s %5d runs  %7.1f eval/s per core (%7.1f eval/s, %7.1f per CPU-s)  ms/eval median %6.2f mean %6.2f",
+              r.task.c_str(), r.runs, r.per_core, r.evaluations_per_second, r.cpu_s > 0 ? r.runs / r.cpu_s : 0.0,
+              r.ms_median, r.ms_mean);
   for (const auto& [kind, m] : r.ms_mean_by_kind) std::printf("  %s %.2f", kind.c_str(), m.first);
   std::printf("\n");
 }
@@ -207,7 +224,8 @@ std::string numbered(char prefix, int k) {
 }  // namespace
 
 int generate_mix(const MixGenerateOptions& o) {
-  if (o.ledgers.empty()) throw UsageError("--mix-generate needs at least one --mix-ledger DIR/evaluations.csv");
+  if (o.ledgers.empty() && o.designed > 0)
+    throw UsageError("--mix-generate needs at least one --mix-ledger DIR/evaluations.csv");
   std::string csv = "id,source,fsm\n";
   nlohmann::json provenance{{"format", "automode-studio-bench-mix/1"},
                             {"version", AUTOMODE_VERSION},
@@ -228,10 +246,11 @@ int generate_mix(const MixGenerateOptions& o) {
                            {"sampler", "ParameterSpace::pfsm().sample_uniform on RandomStream(seed, Design, 1): the first "
                                        "candidates of `automode design --method chocolate --seed <seed>`"}};
   provenance["designed"] = nlohmann::json::array();
-  const int per_ledger = o.designed / static_cast<int>(o.ledgers.size());
+  const int ledgers = std::max<int>(1, static_cast<int>(o.ledgers.size()));
+  const int per_ledger = o.designed / ledgers;
   int next = 1;
   for (size_t l = 0; l < o.ledgers.size(); ++l) {
-    const int quota = per_ledger + (l == 0 ? o.designed % static_cast<int>(o.ledgers.size()) : 0);
+    const int quota = per_ledger + (l == 0 ? o.designed % ledgers : 0);
     const auto candidates = read_ledger(o.ledgers[l]);
     const nlohmann::json settings = design_settings(o.ledgers[l]);
     const std::string task = settings.value("task", "?");

@@ -1,12 +1,14 @@
 #include "headless/commands/bench_scores.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "core/statistics/mann_whitney.h"
@@ -49,7 +51,8 @@ int run_scores(const ScoresOptions& o) {
       in.fsm = f.fsm;
       const auto results = run_seeds(world, load_design(in).design, 1, o.runs, o.jobs, true, "scores " + task.id + " " + f.id);
       // the task as named on the command line, so that a file made by evaluate compares equal
-      for (const auto& r : results) csv << csv_field(name) << "," << csv_field(f.id) << "," << r.seed << "," << format_shortest(r.score) << "\n";
+      for (const auto& r : results)
+        csv << csv_field(name) << "," << csv_field(f.id) << "," << r.seed << "," << format_shortest(r.score) << "\n";
     }
   }
   if (o.out.empty()) {
