@@ -18,29 +18,63 @@ struct Entry {
   std::vector<double> costs;  ///< one per race task
   bool alive = true;
   int protected_until = 0;    ///< elitist: not eliminated before this race task
+  // running sum of costs[0 .. summed), added in row order as std::accumulate would
+  double cost_sum = 0;
+  size_t summed = 0;
 };
 
-// rank sums of the alive over all rows, with the costs matrix they came from
+// the alive over rows 1..t and the Friedman test of their costs
 struct Standing {
   std::vector<int> alive;  ///< indices into entries
-  std::vector<double> rank_sums;
   FriedmanResult friedman;
 };
 
-Standing standing(const std::vector<Entry>& entries, int rows) {
-  Standing s;
-  for (int i = 0; i < static_cast<int>(entries.size()); ++i)
-    if (entries[i].alive) s.alive.push_back(i);
-  std::vector<std::vector<double>> matrix(rows, std::vector<double>(s.alive.size()));
-  for (int r = 0; r < rows; ++r)
-    for (size_t c = 0; c < s.alive.size(); ++c) matrix[r][c] = entries[s.alive[c]].costs[r];
-  s.friedman = friedman_test(matrix);
-  s.rank_sums = s.friedman.rank_sums;
-  return s;
-}
+// The race's tests over rows 1..t (design-methods.md §3), kept from the last step and extended by
+// the rows added since, instead of recomputed from all rows: the sums are the same, added in the
+// same order, so every statistic and p-value is the same to the last bit. A change of the alive
+// set starts them again from row 1.
+class RaceStatistics {
+ public:
+  Standing standing(const std::vector<Entry>& entries, int rows) {
+    Standing s;
+    for (int i = 0; i < static_cast<int>(entries.size()); ++i)
+      if (entries[i].alive) s.alive.push_back(i);
+    if (s.alive != friedman_alive_ || static_cast<int>(friedman_.rows()) > rows) {
+      friedman_alive_ = s.alive;
+      friedman_ = FriedmanAccumulator(s.alive.size());
+    }
+    std::vector<double> row(s.alive.size());
+    for (int r = static_cast<int>(friedman_.rows()); r < rows; ++r) {
+      for (size_t c = 0; c < s.alive.size(); ++c) row[c] = entries[s.alive[c]].costs[static_cast<size_t>(r)];
+      friedman_.add_row(row);
+    }
+    s.friedman = friedman_.result();
+    return s;
+  }
 
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  // the two-candidate rule (design-methods.md §2.4) for alive entries `first` and `second`
+  PairVerdict pair_verdict(const std::vector<Entry>& entries, int first, int second, int rows, double alpha,
+                           double* p_value) {
+    if (pair_ != std::pair{first, second} || static_cast<int>(pair_rows_.rows()) > rows) {
+      pair_ = {first, second};
+      pair_rows_ = TwoCandidateTracker();
+    }
+    const auto& a = entries[static_cast<size_t>(first)].costs;
+    const auto& b = entries[static_cast<size_t>(second)].costs;
+    for (size_t r = pair_rows_.rows(); r < static_cast<size_t>(rows); ++r) pair_rows_.add(a[r], b[r]);
+    return pair_rows_.verdict(alpha, p_value);
+  }
+
+ private:
+  std::vector<int> friedman_alive_;
+  FriedmanAccumulator friedman_;
+  std::pair<int, int> pair_{-1, -1};
+  TwoCandidateTracker pair_rows_;
+};
+
+double mean_cost(Entry& e) {
+  for (; e.summed < e.costs.size(); ++e.summed) e.cost_sum += e.costs[e.summed];
+  return e.costs.empty() ? 0 : e.cost_sum / static_cast<double>(e.costs.size());
 }
 
 }  // namespace
@@ -57,13 +91,14 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
                     const std::function<void(const RaceStep&)>& on_step) {
   std::vector<Entry> entries;
   for (const auto& c : candidates) {
-    Entry e{c, {}, true, 0};
+    Entry e{c, {}, true, 0, 0, 0};
     // an elite is protected until the race has passed every old instance it knows
     for (size_t pos = 0; pos < settings.schedule.size(); ++pos)
       if (c.known.count(settings.schedule[pos])) e.protected_until = static_cast<int>(pos) + 1;
     entries.push_back(std::move(e));
   }
   RaceResult result;
+  RaceStatistics statistics;
   int tests_without_elimination = 0;
   const int covered_after = static_cast<int>(settings.schedule.size());  // every old instance seen
   auto instance_at = [&](int task) { return task <= covered_after ? settings.schedule[task - 1] : instances.take(); };
@@ -129,9 +164,12 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
     for (size_t k = 0; k < steps.size(); ++k)
       for (Entry& e : entries)
         if (e.alive) result.costs[e.candidate.id][steps[k].instance] = e.costs[static_cast<size_t>(steps[k].task - 1)];
-    // a failed run (cost +∞) removes its candidate, as irace does
+    // a failed run (cost +∞) removes its candidate, as irace does; the alive had none in earlier rows
     for (Entry& e : entries)
-      if (e.alive && std::any_of(e.costs.begin(), e.costs.end(), [](double c) { return std::isinf(c); })) e.alive = false;
+      if (e.alive && std::any_of(steps.begin(), steps.end(), [&](const RaceStep& st) {
+            return std::isinf(e.costs[static_cast<size_t>(st.task - 1)]);
+          }))
+        e.alive = false;
 
     for (size_t k = 0; k < steps.size(); ++k) {
       RaceStep& step = steps[k];
@@ -146,13 +184,11 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
           e.alive = false;
           st.eliminated.push_back(e.candidate.id);
         };
-        tested = standing(entries, t);
+        tested = statistics.standing(entries, t);
         const Standing& s = *tested;
         if (s.alive.size() == 2) {
           double p = std::numeric_limits<double>::quiet_NaN();
-          const auto& a = entries[s.alive[0]].costs;
-          const auto& b = entries[s.alive[1]].costs;
-          const PairVerdict v = two_candidate_test(a, b, settings.alpha, &p);
+          const PairVerdict v = statistics.pair_verdict(entries, s.alive[0], s.alive[1], t, settings.alpha, &p);
           step.test = std::isnan(p) ? "dominance" : "wilcoxon";
           step.p_value = p;
           if (v == PairVerdict::DropFirst) eliminate(entries[s.alive[0]], step);
@@ -169,11 +205,11 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
         }
       }
       if (step.tested) tests_without_elimination = step.eliminated.empty() ? tests_without_elimination + 1 : 0;
-      const Standing now = tested && step.eliminated.empty() ? std::move(*tested) : standing(entries, t);
+      const Standing now = tested && step.eliminated.empty() ? std::move(*tested) : statistics.standing(entries, t);
       if (!now.alive.empty()) {
         const int best = now.alive[now.friedman.best];
         step.best = entries[best].candidate.id;
-        step.best_mean_cost = mean(entries[best].costs);
+        step.best_mean_cost = mean_cost(entries[best]);
       }
       step.runs_used = result.runs_used;
       if (on_step) on_step(step);
@@ -183,15 +219,16 @@ RaceResult run_race(const std::vector<RaceCandidate>& candidates, const RaceSett
   // final ranking: rank sums over the common rows (non-elitist: every alive has all rows)
   result.tasks = t;
   if (t > 0 && alive_count() > 0) {
-    Standing s = standing(entries, t);
+    const Standing s = statistics.standing(entries, t);
+    const std::vector<double>& rank_sums = s.friedman.rank_sums;
     std::vector<size_t> order(s.alive.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return s.rank_sums[a] < s.rank_sums[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rank_sums[a] < rank_sums[b]; });
     std::unordered_set<std::string> seen;
     for (size_t o : order) {
-      const Entry& e = entries[s.alive[o]];
+      Entry& e = entries[s.alive[o]];
       result.ranking.push_back(e.candidate.id);
-      result.mean_costs.push_back(mean(e.costs));
+      result.mean_costs.push_back(mean_cost(e));
       if (static_cast<int>(result.elites.size()) < settings.min_survival && seen.insert(e.candidate.design).second)
         result.elites.push_back(e.candidate.id);
     }

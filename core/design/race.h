@@ -1,7 +1,8 @@
 #pragma once
 /// F-Race as irace runs it (design-methods.md §3): candidates raced on the design's instances with
 /// common random numbers; Friedman + Conover against the best (k ≥ 3), the two-candidate rule
-/// (k = 2); first test after 5 instances; non-elitist stop rules.
+/// (k = 2); first test after 5 instances; non-elitist stop rules. The tests' sums are extended row
+/// by row (O(log t) per step for two candidates), equal to the bit to recomputing them.
 #include <cstdint>
 #include <functional>
 #include <limits>

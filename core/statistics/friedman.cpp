@@ -11,29 +11,34 @@
 
 namespace automode {
 
-FriedmanResult friedman_test(const std::vector<std::vector<double>>& rows) {
+FriedmanAccumulator::FriedmanAccumulator(size_t k) : rank_sums_(k, 0.0) {}
+
+void FriedmanAccumulator::add_row(std::span<const double> costs) {
+  const size_t k = rank_sums_.size();
+  assert(costs.size() == k);
+  ++rows_;
+  if (k == 0) return;
+  const std::vector<double> ranks = rank_row(costs);
+  for (size_t j = 0; j < k; ++j) {
+    rank_sums_[j] += ranks[j];
+    sum_sq_ranks_ += ranks[j] * ranks[j];
+  }
+  tie_sum_ += tie_group_sum(costs);
+}
+
+FriedmanResult FriedmanAccumulator::result() const {
   FriedmanResult result;
-  if (rows.empty()) return result;
-  const size_t k = rows.front().size();
-  result.rank_sums.assign(k, 0.0);
+  if (rows_ == 0) return result;
+  const size_t k = rank_sums_.size();
+  result.rank_sums = rank_sums_;
+  result.sum_sq_ranks = sum_sq_ranks_;
   result.statistic = std::numeric_limits<double>::quiet_NaN();
   if (k == 0) return result;
-
-  double tie_sum = 0;
-  for (const std::vector<double>& row : rows) {
-    assert(row.size() == k);
-    const std::vector<double> ranks = rank_row(row);
-    for (size_t j = 0; j < k; ++j) {
-      result.rank_sums[j] += ranks[j];
-      result.sum_sq_ranks += ranks[j] * ranks[j];
-    }
-    tie_sum += tie_group_sum(row);
-  }
   for (size_t j = 1; j < k; ++j)
     if (result.rank_sums[j] < result.rank_sums[static_cast<size_t>(result.best)]) result.best = static_cast<int>(j);
   if (k < 2) return result;
 
-  const double n = static_cast<double>(rows.size());
+  const double n = static_cast<double>(rows_);
   const double kd = static_cast<double>(k);
   double spread = 0;
   for (double r : result.rank_sums) {
@@ -41,13 +46,20 @@ FriedmanResult friedman_test(const std::vector<std::vector<double>>& rows) {
     spread += d * d;
   }
   // every term is an integer or a half-integer, so an all-tied design gives exactly 0 here
-  const double denominator = n * kd * (kd + 1) - tie_sum / (kd - 1);
+  const double denominator = n * kd * (kd + 1) - tie_sum_ / (kd - 1);
   if (!(denominator > 0)) return result;  // 0/0: p undefined, nothing may be eliminated
   result.statistic = 12 * spread / denominator;
   result.p_value = chi_squared_survival(result.statistic, kd - 1);
   result.defined = !std::isnan(result.p_value);
   if (!result.defined) result.p_value = 1;
   return result;
+}
+
+FriedmanResult friedman_test(const std::vector<std::vector<double>>& rows) {
+  if (rows.empty()) return {};
+  FriedmanAccumulator accumulator(rows.front().size());
+  for (const std::vector<double>& row : rows) accumulator.add_row(row);
+  return accumulator.result();
 }
 
 ConoverResult conover_keep(const FriedmanResult& f, int n_rows, double alpha) {

@@ -1,6 +1,8 @@
 #pragma once
 /// Friedman test with ties and Conover's post-hoc against the best, as irace's aux2.friedman
 /// computes them (design-methods.md §2.2–2.3).
+#include <cstddef>
+#include <span>
 #include <vector>
 
 namespace automode {
@@ -17,6 +19,25 @@ struct FriedmanResult {
 
 /// Friedman statistic with ties and its χ² p-value for `rows` (rows = blocks, columns = candidates, all rows equally long).
 FriedmanResult friedman_test(const std::vector<std::vector<double>>& rows);
+
+/// The Friedman test of a block design that grows by one row at a time: the rank sums, Σ r² and
+/// the tie term are running sums, extended per added row in the order friedman_test sums them, so
+/// result() equals friedman_test of the same rows bit for bit.
+class FriedmanAccumulator {
+ public:
+  explicit FriedmanAccumulator(size_t k = 0);
+  /// Appends one row of k costs.
+  void add_row(std::span<const double> costs);
+  size_t rows() const { return rows_; }
+  size_t columns() const { return rank_sums_.size(); }
+  FriedmanResult result() const;
+
+ private:
+  std::vector<double> rank_sums_;
+  double sum_sq_ranks_ = 0;
+  double tie_sum_ = 0;
+  size_t rows_ = 0;
+};
 
 /// Conover's critical difference and which candidates it keeps.
 struct ConoverResult {

@@ -105,37 +105,40 @@ double signed_rank_cdf(double v, int n) {
   return std::ldexp(lower, -n);
 }
 
-WilcoxonResult wilcoxon_signed_rank(std::span<const double> differences) {
+WilcoxonResult wilcoxon_from_summary(double statistic, int n, bool zeros, double tie_sum) {
   WilcoxonResult result;
-  const std::vector<double> x = non_zero(differences);
-  const bool zeros = x.size() != differences.size();
-  result.n = static_cast<int>(x.size());
-  if (x.empty()) return result;  // R gives NaN; nothing to test, so nothing is significant
-
-  std::vector<double> magnitude(x.size());
-  for (size_t i = 0; i < x.size(); ++i) magnitude[i] = std::fabs(x[i]);
-  const std::vector<double> ranks = rank_row(magnitude);
-  for (size_t i = 0; i < x.size(); ++i)
-    if (x[i] > 0) result.statistic += ranks[i];
-  const double tie_sum = tie_group_sum(magnitude);
-
-  const double n = result.n;
-  const double mean = n * (n + 1) / 4;
-  result.exact = result.n < 50 && !zeros && tie_sum == 0;
+  result.n = n;
+  if (n == 0) return result;  // R gives NaN; nothing to test, so nothing is significant
+  result.statistic = statistic;
+  const double nd = n;
+  const double mean = nd * (nd + 1) / 4;
+  result.exact = n < 50 && !zeros && tie_sum == 0;
   if (result.exact) {
     // R: the tail on the statistic's side, doubled; by symmetry P(V ≥ v) = P(V ≤ n(n+1)/2 − v),
     // summed directly so that a small upper tail keeps its precision
-    const double p = result.statistic > mean ? signed_rank_cdf(n * (n + 1) / 2 - result.statistic, result.n)
-                                             : signed_rank_cdf(result.statistic, result.n);
+    const double p = statistic > mean ? signed_rank_cdf(nd * (nd + 1) / 2 - statistic, n) : signed_rank_cdf(statistic, n);
     result.p_value = std::min(1.0, 2 * p);
     return result;
   }
-  const double sigma = std::sqrt(n * (n + 1) * (2 * n + 1) / 24 - tie_sum / 48);
-  double z = result.statistic - mean;
+  const double sigma = std::sqrt(nd * (nd + 1) * (2 * nd + 1) / 24 - tie_sum / 48);
+  double z = statistic - mean;
   const double correction = z > 0 ? 0.5 : (z < 0 ? -0.5 : 0.0);
   z = (z - correction) / sigma;
   result.p_value = std::min(1.0, 2 * std::min(normal_cdf(z), normal_survival(z)));
   return result;
+}
+
+WilcoxonResult wilcoxon_signed_rank(std::span<const double> differences) {
+  const std::vector<double> x = non_zero(differences);
+  if (x.empty()) return wilcoxon_from_summary(0, 0, true, 0);
+  std::vector<double> magnitude(x.size());
+  for (size_t i = 0; i < x.size(); ++i) magnitude[i] = std::fabs(x[i]);
+  const std::vector<double> ranks = rank_row(magnitude);
+  double statistic = 0;
+  for (size_t i = 0; i < x.size(); ++i)
+    if (x[i] > 0) statistic += ranks[i];
+  return wilcoxon_from_summary(statistic, static_cast<int>(x.size()), x.size() != differences.size(),
+                               tie_group_sum(magnitude));
 }
 
 double wilcoxon_signed_rank_p(std::span<const double> differences) { return wilcoxon_signed_rank(differences).p_value; }

@@ -16,6 +16,11 @@ struct WilcoxonResult {
 /// Two-sided signed-rank test of `differences`: zeros dropped; exact below 50 when no zeros and no ties, else normal with tie and continuity corrections.
 WilcoxonResult wilcoxon_signed_rank(std::span<const double> differences);
 
+/// The test from its summary: V, the number n of non-zero differences, whether any difference was
+/// zero, and Σ (g³ − g) over the groups of equal |δ|; wilcoxon_signed_rank and SignedRankTracker
+/// both end here, so equal summaries give equal p-values to the last bit.
+WilcoxonResult wilcoxon_from_summary(double statistic, int n, bool zeros, double tie_sum);
+
 /// The two-sided p-value of wilcoxon_signed_rank(differences).
 double wilcoxon_signed_rank_p(std::span<const double> differences);
 

@@ -1,11 +1,15 @@
 #include "core/statistics/friedman.h"
 
 #include "core/statistics/distributions.h"
+#include "core/statistics/ranks.h"
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <random>
 #include <vector>
 
 namespace automode {
@@ -131,6 +135,63 @@ TEST(Conover, SameOrderInEveryRowLeavesOnlyTheBest) {
 TEST(Conover, OneRowKeepsEveryone) {
   const FriedmanResult f = friedman_test(Rows{{1, 2, 3}});
   EXPECT_EQ(conover_keep(f, 1).keep, std::vector<bool>(3, true));
+}
+
+}  // namespace
+}  // namespace automode
+
+namespace automode {
+namespace {
+
+TEST(FriedmanAccumulator, EveryPrefixAsFromScratchToTheBit) {
+  for (size_t k : {2u, 3u, 5u, 12u}) {
+    std::mt19937_64 rng(k);
+    Rows rows;
+    FriedmanAccumulator accumulator(k);
+    double sum_sq = 0, ties = 0;
+    std::vector<double> sums(k, 0.0);
+    for (int t = 1; t <= 300; ++t) {
+      std::vector<double> row(k);
+      for (double& c : row) c = static_cast<double>(rng() % 6);  // many ties, some all-tied rows at k = 2
+      rows.push_back(row);
+      accumulator.add_row(row);
+      // the definition (design-methods.md §2.1–2.2), summed row by row
+      const std::vector<double> ranks = rank_row(row);
+      for (size_t j = 0; j < k; ++j) {
+        sums[j] += ranks[j];
+        sum_sq += ranks[j] * ranks[j];
+      }
+      ties += tie_group_sum(row);
+      const FriedmanResult expected = friedman_test(rows);
+      const FriedmanResult got = accumulator.result();
+      ASSERT_EQ(accumulator.rows(), rows.size());
+      ASSERT_EQ(got.rank_sums, sums);
+      ASSERT_EQ(got.rank_sums, expected.rank_sums);
+      ASSERT_EQ(std::bit_cast<uint64_t>(got.sum_sq_ranks), std::bit_cast<uint64_t>(sum_sq));
+      ASSERT_EQ(got.defined, expected.defined);
+      ASSERT_EQ(got.best, expected.best);
+      ASSERT_EQ(std::isnan(got.statistic), std::isnan(expected.statistic));
+      if (!std::isnan(expected.statistic)) {
+        ASSERT_EQ(std::bit_cast<uint64_t>(got.statistic), std::bit_cast<uint64_t>(expected.statistic)) << k << " " << t;
+      }
+      ASSERT_EQ(std::bit_cast<uint64_t>(got.p_value), std::bit_cast<uint64_t>(expected.p_value)) << k << " " << t;
+      // T from its definition, with the tie term summed row by row
+      const double n = static_cast<double>(t), kd = static_cast<double>(k);
+      double spread = 0;
+      for (double r : sums) spread += (r - n * (kd + 1) / 2) * (r - n * (kd + 1) / 2);
+      const double denominator = n * kd * (kd + 1) - ties / (kd - 1);
+      if (denominator > 0) {
+        ASSERT_EQ(got.statistic, 12 * spread / denominator);
+      }
+    }
+  }
+}
+
+TEST(FriedmanAccumulator, EmptyAsFromScratch) {
+  const FriedmanResult none = FriedmanAccumulator(3).result();
+  EXPECT_TRUE(none.rank_sums.empty());
+  EXPECT_FALSE(none.defined);
+  EXPECT_EQ(none.p_value, 1);
 }
 
 }  // namespace

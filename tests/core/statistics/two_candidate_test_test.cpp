@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <random>
+#include <span>
+#include <utility>
 #include <vector>
 
 namespace automode {
@@ -79,6 +84,57 @@ TEST(TwoCandidate, ApproximateTestWithZerosAndTies) {
   EXPECT_EQ(two_candidate_test(V{1, 2, 3, 4, 5, 6, 7, 8, 9}, V{1, 3, 5, 4.5, 7, 6.2, 10, 9.9, 8}, 0.05, &p),
             PairVerdict::DropSecond);
   EXPECT_NEAR(p, 0.0493893889120415, 1e-14);
+}
+
+}  // namespace
+}  // namespace automode
+
+namespace automode {
+namespace {
+
+// costs of two candidates on a coarse grid (ties, equal rows), the second `drift` better on average
+std::pair<V, V> pair_costs(int n, uint64_t seed, double drift) {
+  std::mt19937_64 rng(seed);
+  V a, b;
+  for (int i = 0; i < n; ++i) {
+    const double base = static_cast<double>(rng() % 50);
+    const uint64_t u = rng();
+    a.push_back(base);
+    b.push_back(u % 5 == 0 ? base : base + static_cast<double>(static_cast<int>(u % 9) - 4) - drift * (u % 2));
+  }
+  return {a, b};
+}
+
+void expect_tracker_matches(const V& a, const V& b, double alpha) {
+  TwoCandidateTracker tracker;
+  for (size_t t = 0; t < a.size(); ++t) {
+    tracker.add(a[t], b[t]);
+    ASSERT_EQ(tracker.rows(), t + 1);
+    const std::span<const double> first(a.data(), t + 1), second(b.data(), t + 1);
+    double p_expected = 0, p_got = 0;
+    const PairVerdict expected = two_candidate_test(first, second, alpha, &p_expected);
+    ASSERT_EQ(tracker.verdict(alpha, &p_got), expected) << "after " << t + 1;
+    ASSERT_EQ(std::isnan(p_got), std::isnan(p_expected)) << "after " << t + 1;
+    if (!std::isnan(p_expected)) ASSERT_EQ(std::bit_cast<uint64_t>(p_got), std::bit_cast<uint64_t>(p_expected));
+  }
+}
+
+TEST(TwoCandidateTracker, SameVerdictsAndPValuesAsFromScratchRowByRow) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const auto [a, b] = pair_costs(800, seed, 0.0);
+    expect_tracker_matches(a, b, 0.05);
+    expect_tracker_matches(b, a, 0.05);
+  }
+  // a real difference: the test turns significant and the Hodges–Lehmann sign picks the loser
+  const auto [a, b] = pair_costs(300, 4, 1.5);
+  expect_tracker_matches(a, b, 0.05);
+  expect_tracker_matches(b, a, 0.05);
+  expect_tracker_matches(a, b, 0.9);
+}
+
+TEST(TwoCandidateTracker, DominanceAsFromScratch) {
+  expect_tracker_matches(V{1, 2, 3, 4, 5, 6}, V{1, 3, 3, 9, 5, 0}, 0.05);  // dominance until the last row
+  expect_tracker_matches(V{4, 4, 4}, V{4, 4, 4}, 0.05);                    // all tied: the second goes
 }
 
 }  // namespace
