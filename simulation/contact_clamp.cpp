@@ -19,15 +19,12 @@ void for_each_near_static(const StaticGeometry& g, Vec2 p, double reach, F&& f) 
   // well inside the inscribed circle no wall is within reach
   const double wall_free = a - kR - reach;
   const bool walls_far = wall_free > 0 && length_squared(p) < wall_free * wall_free;
-  for (const StaticBox& b : g.boxes()) {
-    if (b.is_wall) {
-      if (walls_far) continue;
-      if (a - dot(p, g.arena().normal(b.wall_side)) - kR > reach) continue;
-    } else if (b.box.distance(p) - kR > reach) {
-      continue;
-    }
-    f(b);
+  if (!walls_far) {
+    for (int side = 0; side < 12; ++side)
+      if (a - dot(p, g.arena().normal(side)) - kR <= reach) f(g.boxes()[side]);
   }
+  for (const StaticBox& b : g.obstacle_boxes())
+    if (b.box.distance(p) - kR <= reach) f(b);
 }
 }  // namespace
 

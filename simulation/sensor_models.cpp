@@ -7,11 +7,6 @@
 
 namespace automode {
 
-double proximity_response(double d) {
-  if (!(d <= 0.05)) return 0;
-  return std::clamp(298.701 * d * d - 36.8961 * d + 1.08212, 0.0, 1.0);
-}
-
 double light_factor(double distance, double intensity) {
   if (intensity <= 0) return 0;
   const double l = distance / intensity;
@@ -19,9 +14,14 @@ double light_factor(double distance, double intensity) {
 }
 
 void add_light_contribution(std::array<double, 8>& readings, double bearing, double f) {
+  // bearing ∈ (−π, π] and the sensor angles ∈ (0, 2π), so bearing − angle ∈ (−3π, π): one turn at
+  // most to add, which wrap_signed would do too; branch-free, so the 8 ramps vectorise
+  constexpr double pi = std::numbers::pi;
   for (int i = 0; i < 8; ++i) {
-    const double delta = std::fabs(wrap_signed(bearing - kSensorAngles[i]));
-    if (delta < std::numbers::pi / 2) readings[i] += f * (1 - 2 * delta / std::numbers::pi);
+    double d = bearing - kSensorAngles[i];
+    d = d <= -pi ? d + 2 * pi : d;
+    const double delta = std::fabs(d);
+    readings[i] += delta < pi / 2 ? f * (1 - 2 * delta / pi) : 0.0;
   }
 }
 

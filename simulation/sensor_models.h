@@ -1,5 +1,6 @@
 #pragma once
 /// Noise-free sensor responses of the simulated e-puck (robot-model.md §5–§7).
+#include <algorithm>
 #include <array>
 
 #include "core/geometry/vec2.h"
@@ -7,7 +8,10 @@
 namespace automode {
 
 /// ARGoS proximity curve: clip(298.701d² − 36.8961d + 1.08212, 0, 1) for a hit at d ≤ 0.05 m.
-double proximity_response(double d);
+inline double proximity_response(double d) {
+  if (!(d <= 0.05)) return 0;
+  return std::clamp(298.701 * d * d - 36.8961 * d + 1.08212, 0.0, 1.0);
+}
 
 /// Light intensity factor f = exp(−2D/I) if D/I ≤ 2.5, else 0 (D the 3-D distance).
 double light_factor(double distance, double intensity);

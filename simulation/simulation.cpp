@@ -128,6 +128,8 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
   packets_.resize(n_);
   close_.resize(n_);
   shade_.resize(n_);
+  x_.resize(n_);
+  y_.resize(n_);
   for (int i = 0; i < n_; ++i) {
     packets_[i].reserve(n_);
     close_[i].reserve(n_);
@@ -236,14 +238,16 @@ void Simulation::media() {
     packets_[i].clear();
     close_[i].clear();
     shade_[i].clear();
+    x_[i] = poses_[i].x;
+    y_[i] = poses_[i].y;
   }
   const bool shade_lists = shade_reach_ <= far;
   contact_pairs_.clear();
   tick_max_robot_robot_ = 0;
   for (int i = 0; i < n_; ++i) {
-    const Vec2 pi = position(poses_[i]);
+    const Vec2 pi{x_[i], y_[i]};
     for (int j = i + 1; j < n_; ++j) {
-      const Vec2 pj = position(poses_[j]);
+      const Vec2 pj{x_[j], y_[j]};
       const Vec2 delta = pj - pi;
       const double d2 = length_squared(delta);
       if (d2 > far * far) continue;
@@ -267,10 +271,10 @@ void Simulation::media() {
       const double lo_x = std::min(pi.x, pj.x) - kR, hi_x = std::max(pi.x, pj.x) + kR;
       const double lo_y = std::min(pi.y, pj.y) - kR, hi_y = std::max(pi.y, pj.y) + kR;
       for (int k = 0; k < n_ && !blocked; ++k) {
+        // the box test first: it rejects nearly every robot, the pair's own two included
+        if (x_[k] < lo_x || x_[k] > hi_x || y_[k] < lo_y || y_[k] > hi_y) continue;
         if (k == i || k == j) continue;
-        const Vec2 pk = position(poses_[k]);
-        if (pk.x < lo_x || pk.x > hi_x || pk.y < lo_y || pk.y > hi_y) continue;  // far from the segment
-        if (point_segment_distance_squared(pk, pi, pj) < kR * kR) blocked = true;
+        if (point_segment_distance_squared({x_[k], y_[k]}, pi, pj) < kR * kR) blocked = true;
       }
       if (blocked) continue;
       const double range_cm = 100 * d - 7;
@@ -333,8 +337,8 @@ void Simulation::sense_proximity(int i) {
     }
   }
   // obstacles within reach, by their exact boxes
-  for (const StaticBox& box : world_.geometry.boxes()) {
-    if (box.is_wall || box.box.distance(c) >= epuck::kProxReach) continue;
+  for (const StaticBox& box : world_.geometry.obstacle_boxes()) {
+    if (box.box.distance(c) >= epuck::kProxReach) continue;
     for (int k = 0; k < 8; ++k) {
       const Vec2 dir = rotate({ray_c[k], ray_s[k]}, ct, st);
       const double t = ray_hits_box(box, c + dir * epuck::kProxRingRadius, dir, epuck::kProxRayLength);

@@ -103,6 +103,7 @@ class Simulation {
   std::vector<std::vector<RabPacket>> packets_;
   std::vector<std::vector<int>> close_;  ///< robots within proximity reach, per robot
   std::vector<std::vector<int>> shade_;  ///< robots near enough to occlude a light, per robot
+  std::vector<double> x_, y_;            ///< positions as arrays, for the pair loops
   double shade_reach_ = 0;               ///< farthest distance at which a robot can occlude a light
   std::vector<ContactPair> contact_pairs_;
   std::vector<Vec2> heading_;  ///< u(θ) of every robot at its current pose

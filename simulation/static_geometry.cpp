@@ -1,5 +1,6 @@
 #include "simulation/static_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -69,6 +70,31 @@ StaticGeometry::StaticGeometry(const TaskDefinition& task) : task_(&task), arena
     w.wall_side = k;
     boxes_.push_back(w);
   }
+  // a box around each patch, a little larger than the shape so that rounding never excludes a point
+  constexpr double kInf2 = std::numeric_limits<double>::infinity();
+  for (auto it = task.patches.rbegin(); it != task.patches.rend(); ++it) {
+    PatchBounds b{&*it, {-kInf2, -kInf2}, {kInf2, kInf2}};
+    const double margin = 1e-9;
+    if (const auto* c = std::get_if<Circle>(&it->shape)) {
+      const Vec2 r{c->radius + margin, c->radius + margin};
+      b.lo = c->center - r;
+      b.hi = c->center + r;
+    } else if (const auto* box = std::get_if<OrientedBox>(&it->shape)) {
+      const double cy = std::fabs(std::cos(box->yaw)), sy = std::fabs(std::sin(box->yaw));
+      const Vec2 r{(cy * box->size.x + sy * box->size.y) / 2 + margin, (sy * box->size.x + cy * box->size.y) / 2 + margin};
+      b.lo = box->center - r;
+      b.hi = box->center + r;
+    } else if (const auto* poly = std::get_if<Polygon>(&it->shape); poly && !poly->vertices.empty()) {
+      b.lo = b.hi = poly->vertices.front();
+      for (const Vec2& v : poly->vertices) {
+        b.lo = {std::min(b.lo.x, v.x), std::min(b.lo.y, v.y)};
+        b.hi = {std::max(b.hi.x, v.x), std::max(b.hi.y, v.y)};
+      }
+      b.lo -= Vec2{margin, margin};
+      b.hi += Vec2{margin, margin};
+    }  // half-planes: unbounded
+    patches_top_down_.push_back(b);
+  }
   for (const Obstacle& o : task.obstacles) {
     StaticBox b;
     b.box = o.footprint;
@@ -120,11 +146,17 @@ bool StaticGeometry::blocks_light(Vec2 a, Vec2 b, double bz) const {
     }
     walls_may_block = t_exit <= 1 && t_exit * bz < wall_h;
   }
-  for (const StaticBox& box : boxes_) {
-    if (box.is_wall && !walls_may_block) continue;
+  auto blocks = [&](const StaticBox& box) {
     const double t = segment_enters_box(box, a, b);
-    if (t >= 0 && t * bz < box.height) return true;
+    return t >= 0 && t * bz < box.height;
+  };
+  if (walls_may_block) {
+    for (const StaticBox& box : boxes_)
+      if (blocks(box)) return true;
+    return false;
   }
+  for (int i : obstacle_indices_)
+    if (blocks(boxes_[i])) return true;
   return false;
 }
 
@@ -138,10 +170,13 @@ bool StaticGeometry::blocks_horizontal(Vec2 a, Vec2 b, double h) const {
 }
 
 double StaticGeometry::floor_luminance(Vec2 p) const {
-  if (!arena_.contains(p)) return task_->floor_base;
-  const auto& patches = task_->patches;
-  for (auto it = patches.rbegin(); it != patches.rend(); ++it)
-    if (region_contains(it->shape, p)) return it->luminance();
+  // inside the inscribed circle a point is inside the arena: the 12 half-planes only near the walls
+  const double inscribed = arena_.apothem();
+  if (length_squared(p) >= inscribed * inscribed && !arena_.contains(p)) return task_->floor_base;
+  for (const PatchBounds& b : patches_top_down_) {
+    if (p.x < b.lo.x || p.x > b.hi.x || p.y < b.lo.y || p.y > b.hi.y) continue;
+    if (region_contains(b.patch->shape, p)) return b.patch->luminance();
+  }
   return task_->floor_base;
 }
 

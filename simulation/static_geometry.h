@@ -2,6 +2,7 @@
 /// The static world of a task in exact shapes with heights: the 12 arena walls, the obstacles,
 /// floor patches and lights. Built once per task and shared read-only by every run; every sensor
 /// query is answered analytically here, not by Box2D ray casts (robot-model.md §11).
+#include <span>
 #include <vector>
 
 #include "core/geometry/dodecagon.h"
@@ -25,6 +26,8 @@ class StaticGeometry {
 
   const Dodecagon& arena() const { return arena_; }
   const std::vector<StaticBox>& boxes() const { return boxes_; }
+  /// the obstacles alone: the boxes after the 12 walls
+  std::span<const StaticBox> obstacle_boxes() const { return std::span(boxes_).subspan(12); }
   const TaskDefinition& task() const { return *task_; }
 
   /// distance from p to the nearest static shape (walls and obstacles)
@@ -45,6 +48,13 @@ class StaticGeometry {
   Dodecagon arena_;
   std::vector<StaticBox> boxes_;
   std::vector<int> obstacle_indices_;
+  /// the patches last to first (the last one containing a point decides), each with a box that
+  /// holds it, so that most floor queries are answered by two comparisons per patch
+  struct PatchBounds {
+    const FloorPatch* patch;
+    Vec2 lo, hi;
+  };
+  std::vector<PatchBounds> patches_top_down_;
 };
 
 /// Parameter t ∈ [0, 1] at which the segment a + t(b − a) first enters the box footprint, or −1.

@@ -24,6 +24,7 @@ struct OrientedBox {
   /// point in the box frame
   Vec2 to_local(Vec2 p) const {
     Vec2 d = p - center;
+    if (yaw == 0) return d;  // most boxes are axis-aligned: no trigonometry per query
     double c = std::cos(yaw), s = std::sin(yaw);
     return {c * d.x + s * d.y, -s * d.x + c * d.y};
   }

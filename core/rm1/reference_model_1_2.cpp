@@ -11,7 +11,8 @@ void ReferenceModel12::reset(uint8_t own_id) {
   step_sums_.fill({});
   current_.clear();
   current_.reserve(32);
-  ground_count_ = 0;
+  ground_window_.fill({});
+  black_total_ = white_total_ = 0;
   ground_head_ = 0;
   ground_ = 0.5;
   proximity_.fill(0);
@@ -21,13 +22,21 @@ void ReferenceModel12::reset(uint8_t own_id) {
 void ReferenceModel12::update(const RawReadings& r) {
   // rab: per-sender map of this tick; a sender's first packet counts only if its bearing is not 0
   current_.clear();
-  for (const RabPacket& p : r.packets) {
-    if (p.sender == own_id_) continue;
-    auto it = std::find_if(current_.begin(), current_.end(), [&](const RabPacket& q) { return q.sender == p.sender; });
-    if (it != current_.end()) {
-      *it = p;
-    } else if (p.bearing != 0.0) {
-      current_.push_back(p);
+  // the simulator delivers at most one packet per sender, in sender order: then the per-sender map
+  // is the packets themselves, less the own id and zero bearings
+  auto strictly_before = [](const RabPacket& a, const RabPacket& b) { return a.sender >= b.sender; };
+  if (std::adjacent_find(r.packets.begin(), r.packets.end(), strictly_before) == r.packets.end()) {
+    for (const RabPacket& p : r.packets)
+      if (p.sender != own_id_ && p.bearing != 0.0) current_.push_back(p);
+  } else {
+    for (const RabPacket& p : r.packets) {
+      if (p.sender == own_id_) continue;
+      auto it = std::find_if(current_.begin(), current_.end(), [&](const RabPacket& q) { return q.sender == p.sender; });
+      if (it != current_.end()) {
+        *it = p;
+      } else if (p.bearing != 0.0) {
+        current_.push_back(p);
+      }
     }
   }
   // the reference map iterates in sender-id order
@@ -41,16 +50,17 @@ void ReferenceModel12::update(const RawReadings& r) {
   ++counter_;
 
   // ground: 5-step window of the 3 raw readings
-  ground_window_[ground_head_] = r.ground;
-  ground_head_ = (ground_head_ + 1) % 5;
-  ground_count_ = std::min(ground_count_ + 1, 5);
+  // the window keeps each step's black and white counts, so the totals move by one step's counts
   int black = 0, white = 0;
-  for (int k = 0; k < ground_count_; ++k)
-    for (double g : ground_window_[k]) {
-      black += g < 0.03;
-      white += g > 0.85;
-    }
-  ground_ = black > 10 ? 0.0 : white > 10 ? 1.0 : 0.5;
+  for (double g : r.ground) {
+    black += g < 0.03;
+    white += g > 0.85;
+  }
+  black_total_ += black - ground_window_[ground_head_].black;
+  white_total_ += white - ground_window_[ground_head_].white;
+  ground_window_[ground_head_] = {black, white};
+  ground_head_ = ground_head_ == 4 ? 0 : ground_head_ + 1;
+  ground_ = black_total_ > 10 ? 0.0 : white_total_ > 10 ? 1.0 : 0.5;
 
   proximity_ = r.proximity;
   light_ = r.light;

@@ -53,9 +53,14 @@ class ReferenceModel12 {
   /// per buffered step: Σ u(bearing) / (1 + range_cm) of its packets, so rab(α) = α·Σ of the slots
   std::array<Vec2, kBufferSteps> step_sums_{};
   std::vector<RabPacket> current_;
-  std::array<std::array<double, 3>, 5> ground_window_{};
-  int ground_count_ = 0;  ///< steps held, ≤ 5
-  int ground_head_ = 0;   ///< next slot to write
+  /// per step of the 5-step window: how many of its 3 readings are black (< 0.03) and white (> 0.85);
+  /// the slots of steps not yet taken count nothing
+  struct GroundCounts {
+    int black = 0, white = 0;
+  };
+  std::array<GroundCounts, 5> ground_window_{};
+  int black_total_ = 0, white_total_ = 0;  ///< over the window
+  int ground_head_ = 0;                     ///< next slot to write
   double ground_ = 0.5;   ///< the window's decision, computed at update
   std::array<double, 8> proximity_{};
   std::array<double, 8> light_{};
