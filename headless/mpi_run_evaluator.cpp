@@ -2,11 +2,11 @@
 
 #include <mpi.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
-#include "core/util/number_format.h"
+#include "headless/mpi_wire.h"
 #include "simulation/run_evaluator_threads.h"
 #include "tasks/task_file.h"
 
@@ -14,90 +14,217 @@ namespace automode::cli {
 
 namespace {
 
-enum Tag : int { kWork = 1, kResult = 2, kStop = 3, kStats = 4 };
+using std::chrono::microseconds;
+using clock = std::chrono::steady_clock;
 
-std::vector<char> pack_request(const RunRequest& r) {
-  std::vector<char> buf(sizeof(uint64_t) + r.design.size());
-  std::memcpy(buf.data(), &r.seed, sizeof(uint64_t));
-  std::memcpy(buf.data() + sizeof(uint64_t), r.design.data(), r.design.size());
-  return buf;
-}
+constexpr size_t kQueueDepth = 2;  // a worker's current run and the next one
+// the dispatcher's pauses (every wake-up costs 10-30 µs of CPU on a virtual machine): a short spin
+// then up to 100 µs while a worker has no run queued; while every worker holds a queued run, a
+// quarter of the mean run but at most half of a short one (the queued run may be short), at most
+// 10 ms; 20 ms while only rank 0's thread simulates (it wakes the dispatcher after each run)
+constexpr microseconds kPromptCap(100), kQueuedCapMax(10000), kLocalOnlyCap(20000);
+// a worker idle between batches answers within this
+constexpr microseconds kWorkerCap(200);
 
-std::vector<char> pack_outcome(const RunOutcome& o) {
-  std::string flags;
-  for (const auto& f : o.flags) flags += (flags.empty() ? "" : ";") + f;
-  const std::string text = flags + '\n' + o.error;
-  std::vector<char> buf(3 * sizeof(double) + 1 + text.size());
-  const double nums[3] = {o.score, o.cost, o.wall_ms};
-  std::memcpy(buf.data(), nums, sizeof nums);
-  buf[sizeof nums] = o.failed ? 1 : 0;
-  std::memcpy(buf.data() + sizeof nums + 1, text.data(), text.size());
-  return buf;
-}
-
-RunOutcome unpack_outcome(const std::vector<char>& buf) {
-  RunOutcome o;
-  double nums[3];
-  std::memcpy(nums, buf.data(), sizeof nums);
-  o.score = nums[0];
-  o.cost = nums[1];
-  o.wall_ms = nums[2];
-  o.failed = buf[sizeof nums] != 0;
-  const std::string text(buf.begin() + sizeof nums + 1, buf.end());
-  const size_t nl = text.find('\n');
-  const std::string flags = text.substr(0, nl);
-  o.error = nl == std::string::npos ? "" : text.substr(nl + 1);
-  size_t start = 0;
-  while (start < flags.size()) {
-    size_t end = flags.find(';', start);
-    if (end == std::string::npos) end = flags.size();
-    o.flags.push_back(flags.substr(start, end - start));
-    start = end + 1;
-  }
-  return o;
-}
-
-std::vector<char> receive_bytes(int source, int tag, MPI_Status* status) {
-  MPI_Status probe;
-  MPI_Probe(source, tag, MPI_COMM_WORLD, &probe);
-  int count = 0;
-  MPI_Get_count(&probe, MPI_BYTE, &count);
-  std::vector<char> buf(static_cast<size_t>(count));
-  MPI_Recv(buf.data(), count, MPI_BYTE, probe.MPI_SOURCE, probe.MPI_TAG, MPI_COMM_WORLD, status);
-  return buf;
-}
+double seconds_since(clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); }
 
 }  // namespace
 
-MpiRunEvaluator::MpiRunEvaluator(int ranks) : ranks_(ranks) {}
+MpiRunEvaluator::MpiRunEvaluator(const World& world, int ranks, std::function<void(const BatchRecord&)> on_batch)
+    : world_(world),
+      ranks_(ranks),
+      on_batch_(std::move(on_batch)),
+      epoch_(clock::now()),
+      in_flight_(static_cast<size_t>(ranks)),
+      slot_end_s_(static_cast<size_t>(ranks), 0.0) {
+  tighten_timer_slack();
+  local_ = std::thread([this] { local_loop(); });
+}
+
+MpiRunEvaluator::~MpiRunEvaluator() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  work_cv_.notify_one();
+  local_.join();
+}
+
+double MpiRunEvaluator::now_s() const { return seconds_since(epoch_); }
+
+void MpiRunEvaluator::local_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    work_cv_.wait(lock, [&] { return stop_ || (have_batch_ && next_ < batch_.size()); });
+    if (stop_) return;
+    const size_t k = next_++;
+    const std::string design = batch_[k].design;
+    const uint64_t seed = batch_[k].seed;
+    lock.unlock();
+    const auto start = clock::now();
+    RunOutcome o = run_design_text(world_, design, seed);
+    const double wall = seconds_since(start);
+    const double end = now_s();
+    lock.lock();
+    local_done_.push_back({k, std::move(o), wall, end});
+    done_cv_.notify_one();
+  }
+}
+
+void MpiRunEvaluator::refill(int w, std::span<const RunRequest> batch) {
+  auto& queue = in_flight_[static_cast<size_t>(w)];
+  while (queue.size() < kQueueDepth) {
+    size_t k;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (next_ >= batch.size()) return;
+      // a second run only while every slot can still get one more after it
+      if (!queue.empty() && batch.size() - next_ <= static_cast<size_t>(ranks_)) return;
+      k = next_++;
+    }
+    auto buf = pack_request(batch[k]);
+    bytes_sent_ += static_cast<long>(buf.size());
+    sends_.send(std::move(buf), w, kWork);
+    queue.push_back(k);
+  }
+}
+
+microseconds MpiRunEvaluator::next_pause(PollPause& prompt) const {
+  bool any_queued = false;
+  for (int w = 1; w < ranks_; ++w) {
+    const size_t n = in_flight_[static_cast<size_t>(w)].size();
+    if (n == 1) return prompt.next(kPromptCap);  // its result must be answered at once
+    any_queued |= n > 1;
+  }
+  if (!any_queued) return kLocalOnlyCap;  // rank 0's thread wakes the dispatcher itself
+  // every worker has a run queued: its result can wait, but not past the end of that run
+  const double pause_s = std::min(mean_wall_s_ / 4, short_wall_s_ / 2);
+  return std::clamp(microseconds(static_cast<long>(pause_s * 1e6)), kPromptCap, kQueuedCapMax);
+}
+
+void MpiRunEvaluator::account(int slot, double end_s, double wall_s, double waited_s, BatchRecord& record) {
+  double& previous = slot_end_s_[static_cast<size_t>(slot)];
+  record.busy_s += wall_s;
+  // the gap since the slot's last run, seen from rank 0 (a worker's start is its result's arrival
+  // less its wall time, which the dispatcher's pauses blur); a worker's own wait bounds it
+  record.handover_s += std::min(waited_s, std::max(0.0, end_s - wall_s - previous));
+  previous = end_s;
+  mean_wall_s_ = mean_wall_s_ == 0 ? wall_s : 0.9 * mean_wall_s_ + 0.1 * wall_s;
+  // a short run of late: the shortest, forgotten by 1 % a run
+  short_wall_s_ = short_wall_s_ == 0 ? wall_s : std::min(1.01 * short_wall_s_, wall_s);
+}
 
 std::vector<RunOutcome> MpiRunEvaluator::run(std::span<const RunRequest> batch, const RunDone& on_done) {
   std::vector<RunOutcome> out(batch.size());
-  std::vector<long> assigned(ranks_, -1);  // request index held by each worker
-  size_t next = 0, done = 0;
-  auto send = [&](int worker) {
-    const auto buf = pack_request(batch[next]);
-    MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_BYTE, worker, kWork, MPI_COMM_WORLD);
-    assigned[worker] = static_cast<long>(next++);
-  };
-  for (int w = 1; w < ranks_ && next < batch.size(); ++w) send(w);
-  while (done < batch.size()) {
-    MPI_Status status;
-    const auto buf = receive_bytes(MPI_ANY_SOURCE, kResult, &status);
-    const int worker = status.MPI_SOURCE;
-    const size_t k = static_cast<size_t>(assigned[worker]);
-    out[k] = unpack_outcome(buf);
-    ++done;
-    if (on_done) on_done(k, out[k]);
-    if (next < batch.size()) send(worker);
+  if (batch.empty()) return out;
+  const double cpu_start = thread_cpu_seconds();
+  BatchRecord record;
+  record.iteration = batch.front().iteration;
+  record.phase = batch.front().phase;
+  record.runs = static_cast<long>(batch.size());
+  record.start_s = now_s();
+  std::fill(slot_end_s_.begin(), slot_end_s_.end(), record.start_s);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    batch_ = batch;
+    next_ = 0;
+    have_batch_ = true;
   }
+  // the local thread must never see the batch after this call, even when on_done throws
+  struct Release {
+    MpiRunEvaluator* self;
+    ~Release() {
+      std::lock_guard<std::mutex> lock(self->mutex_);
+      self->have_batch_ = false;
+      self->batch_ = {};
+    }
+  } release{this};
+  work_cv_.notify_one();
+  for (int w = 1; w < ranks_; ++w) refill(w, batch);
+
+  size_t done = 0;
+  PollPause prompt(32, microseconds(10));
+  std::vector<LocalDone> local;
+  while (done < batch.size()) {
+    bool progress = false;
+    while (true) {
+      int flag = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, kResult, MPI_COMM_WORLD, &flag, &status);
+      if (!flag) break;
+      const auto buf = receive_bytes(status.MPI_SOURCE, kResult, &status);
+      const int w = status.MPI_SOURCE;
+      const size_t k = in_flight_[static_cast<size_t>(w)].front();
+      in_flight_[static_cast<size_t>(w)].pop_front();
+      double wall = 0, waited = 0;
+      out[k] = unpack_outcome(buf, &wall, &waited);
+      bytes_received_ += static_cast<long>(buf.size());
+      ++messages_;
+      account(w, now_s(), wall, waited, record);
+      refill(w, batch);  // before the ledger and the display: the worker waits for nothing else
+      ++done;
+      if (on_done) on_done(k, out[k]);
+      progress = true;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      local.swap(local_done_);
+    }
+    for (auto& d : local) {
+      account(0, d.end_s, d.wall_s, std::numeric_limits<double>::infinity(), record);
+      out[d.index] = std::move(d.outcome);
+      ++done;
+      if (on_done) on_done(d.index, out[d.index]);
+      progress = true;
+    }
+    local.clear();
+    sends_.reap();
+    if (progress) {
+      prompt.reset();
+      continue;
+    }
+    const auto p = next_pause(prompt);
+    if (p.count() > 0) {
+      std::unique_lock<std::mutex> lock(mutex_);
+      done_cv_.wait_for(lock, p, [&] { return !local_done_.empty(); });
+    }
+  }
+  record.end_s = now_s();
+  record.dispatcher_cpu_s = thread_cpu_seconds() - cpu_start;
+  if (on_batch_) on_batch_(record);
   return out;
+}
+
+std::vector<MpiMessageCost> MpiRunEvaluator::measure_messages(int round_trips) {
+  std::vector<MpiMessageCost> costs;
+  if (ranks_ < 2 || round_trips <= 0) return costs;
+  const long request = std::max<long>(sizeof(long), messages_ > 0 ? bytes_sent_ / messages_ : 256);
+  const long result = messages_ > 0 ? bytes_received_ / messages_ : 64;
+  std::vector<int> peers{1};
+  if (ranks_ > 2) peers.push_back(ranks_ - 1);
+  for (const int peer : peers) {
+    // the ping carries the size of the pong it asks for
+    std::vector<char> ping(static_cast<size_t>(request)), pong(static_cast<size_t>(result));
+    std::memcpy(ping.data(), &result, sizeof result);
+    std::vector<double> rtt;
+    for (int i = -10; i < round_trips; ++i) {  // 10 warm-up round trips
+      const auto start = clock::now();
+      MPI_Send(ping.data(), static_cast<int>(ping.size()), MPI_BYTE, peer, kPing, MPI_COMM_WORLD);
+      MPI_Recv(pong.data(), static_cast<int>(pong.size()), MPI_BYTE, peer, kPong, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (i >= 0) rtt.push_back(1e6 * seconds_since(start));
+    }
+    std::sort(rtt.begin(), rtt.end());
+    costs.push_back({peer, request, result, round_trips, rtt.front(), rtt[rtt.size() / 2]});
+  }
+  return costs;
 }
 
 std::vector<std::pair<double, double>> MpiRunEvaluator::stop_workers() {
   std::vector<std::pair<double, double>> stats;
-  for (int w = 1; w < ranks_; ++w) MPI_Send(nullptr, 0, MPI_BYTE, w, kStop, MPI_COMM_WORLD);
+  for (int w = 1; w < ranks_; ++w) sends_.send({}, w, kStop);
+  sends_.drain();
   for (int w = 1; w < ranks_; ++w) {
+    wait_for_message(w, kWorkerCap);
     double s[2];
     MPI_Recv(s, 2, MPI_DOUBLE, w, kStats, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     stats.emplace_back(s[0], s[1]);
@@ -105,42 +232,49 @@ std::vector<std::pair<double, double>> MpiRunEvaluator::stop_workers() {
   return stats;
 }
 
-void mpi_broadcast_task(const std::string& task_text) {
-  long length = static_cast<long>(task_text.size());
-  MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  if (length > 0) MPI_Bcast(const_cast<char*>(task_text.data()), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+void mpi_send_task(int ranks, const std::string& task_text) {
+  for (int w = 1; w < ranks; ++w)
+    MPI_Send(task_text.data(), static_cast<int>(task_text.size()), MPI_CHAR, w, kWork, MPI_COMM_WORLD);
 }
 
 int mpi_worker_loop() {
-  long length = 0;
-  MPI_Bcast(&length, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  if (length <= 0) return 0;  // rank 0 could not start the design
-  std::string text(static_cast<size_t>(length), '\0');
-  MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
-  auto task = parse_task_json(text, "task from rank 0");
+  tighten_timer_slack();
+  MPI_Status status = wait_for_message(0, kWorkerCap);  // rank 0 may take a while to open the job
+  const auto task_buf = receive_bytes(0, status.MPI_TAG, &status);
+  if (task_buf.empty()) return 0;  // rank 0 could not start the design
+  auto task = parse_task_json(std::string(task_buf.begin(), task_buf.end()), "task from rank 0");
   if (!task) return 2;
   const World world(*task);
-  using clock = std::chrono::steady_clock;
   double idle = 0, busy = 0;
+  PendingSends results;  // the next run starts while rank 0 has not yet taken the last result
+  auto idle_since = clock::now();
   while (true) {
-    const auto wait_start = clock::now();
-    MPI_Status status;
-    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    status = wait_for_message(0, kWorkerCap);
+    const double waited = seconds_since(idle_since);
+    idle += waited;
     if (status.MPI_TAG == kStop) {
       MPI_Recv(nullptr, 0, MPI_BYTE, 0, kStop, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      idle += std::chrono::duration<double>(clock::now() - wait_start).count();
       break;
     }
-    const auto buf = receive_bytes(0, kWork, &status);
-    const auto work_start = clock::now();
-    idle += std::chrono::duration<double>(work_start - wait_start).count();
-    uint64_t seed;
-    std::memcpy(&seed, buf.data(), sizeof seed);
-    const std::string design(buf.begin() + sizeof seed, buf.end());
-    const auto reply = pack_outcome(run_design_text(world, design, seed));
-    busy += std::chrono::duration<double>(clock::now() - work_start).count();
-    MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, kResult, MPI_COMM_WORLD);
+    const auto buf = receive_bytes(0, status.MPI_TAG, &status);
+    if (status.MPI_TAG == kPing) {
+      long size = 0;
+      std::memcpy(&size, buf.data(), std::min(sizeof size, buf.size()));
+      const std::vector<char> pong(static_cast<size_t>(std::max(0L, size)));
+      MPI_Send(pong.data(), static_cast<int>(pong.size()), MPI_BYTE, 0, kPong, MPI_COMM_WORLD);
+      idle_since = clock::now();
+      continue;
+    }
+    const RunRequest r = unpack_request(buf);
+    const auto start = clock::now();
+    const RunOutcome o = run_design_text(world, r.design, r.seed);
+    const double wall = seconds_since(start);
+    busy += wall;
+    results.send(pack_outcome(o, wall, waited), 0, kResult);
+    results.reap();
+    idle_since = clock::now();
   }
+  results.drain();
   const double stats[2] = {idle, busy};
   MPI_Send(stats, 2, MPI_DOUBLE, 0, kStats, MPI_COMM_WORLD);
   return 0;

@@ -20,6 +20,9 @@ automode_test_binary(simulation_tests simulation automode_simulation)
 automode_test_binary(headless_tests headless nlohmann_json::nlohmann_json)
 if(TARGET headless_tests)
   add_dependencies(headless_tests automode)
+  # the MPI design's slot-time accounting has no MPI in it: tested directly
+  target_sources(headless_tests PRIVATE ${PROJECT_SOURCE_DIR}/headless/mpi_batch_waits.cpp)
+  target_include_directories(headless_tests PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
 
 # GUI tests (QtTest, offscreen): one executable and one ctest named gui_<file stem> per test file.
