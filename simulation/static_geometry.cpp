@@ -71,9 +71,8 @@ StaticGeometry::StaticGeometry(const TaskDefinition& task) : task_(&task), arena
     boxes_.push_back(w);
   }
   // a box around each patch, a little larger than the shape so that rounding never excludes a point
-  constexpr double kInf2 = std::numeric_limits<double>::infinity();
   for (auto it = task.patches.rbegin(); it != task.patches.rend(); ++it) {
-    PatchBounds b{&*it, {-kInf2, -kInf2}, {kInf2, kInf2}};
+    PatchBounds b{&*it, {-kInf, -kInf}, {kInf, kInf}};
     const double margin = 1e-9;
     if (const auto* c = std::get_if<Circle>(&it->shape)) {
       const Vec2 r{c->radius + margin, c->radius + margin};

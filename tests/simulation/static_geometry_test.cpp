@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/random/random_stream.h"
 #include "test_worlds.h"
 
 namespace automode {
@@ -68,6 +69,32 @@ TEST(StaticGeometry, FloorIsTheLastListedPatchContainingThePoint) {
   EXPECT_DOUBLE_EQ(g.floor_luminance({0.6, 0.6}), kLuminanceGray);
   EXPECT_DOUBLE_EQ(g.floor_luminance({2.0, 0}), kLuminanceGray);  // outside the arena: base colour
   EXPECT_NEAR(kLuminanceGray, 0.498, 5e-4);
+}
+
+TEST(StaticGeometry, FloorLookupAgreesWithTheShapesEverywhere) {
+  // the lookup skips patches by bounding boxes: it must answer exactly as the shapes do, on
+  // rotated rectangles, circles, a half-plane and points on their edges
+  const std::string patches = R"("patches": [
+    {"shape": "halfplane", "y": -0.9, "side": "below", "color": "white"},
+    {"shape": "circle", "center": [0.4, -0.3], "radius": 0.25, "color": "black"},
+    {"shape": "rectangle", "center": [-0.3, 0.2], "size": [0.5, 0.2], "yaw_deg": 37, "color": "white"},
+    {"shape": "rectangle", "center": [0.3, 0.5], "size": [0.3, 0.3], "yaw_deg": 0, "color": "black"}])";
+  const TaskDefinition t = make_task(1, 10, 0.66, patches);
+  ASSERT_EQ(t.patches.size(), 4u);
+  const StaticGeometry g(t);
+  auto expected = [&](Vec2 p) {
+    if (!g.arena().contains(p)) return t.floor_base;
+    for (auto it = t.patches.rbegin(); it != t.patches.rend(); ++it)
+      if (region_contains(it->shape, p)) return it->luminance();
+    return t.floor_base;
+  };
+  RandomStream rng(3, StreamKind::Measure, 0);
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 p{rng.uniform(-1.4, 1.4), rng.uniform(-1.4, 1.4)};
+    ASSERT_EQ(g.floor_luminance(p), expected(p)) << p.x << ", " << p.y;
+  }
+  for (const Vec2 p : {Vec2{0.65, -0.3}, Vec2{0.4, -0.05}, Vec2{0.15, 0.5}, Vec2{0.3, 0.65}, Vec2{0, -0.9}})
+    EXPECT_EQ(g.floor_luminance(p), expected(p)) << p.x << ", " << p.y;
 }
 
 TEST(StaticGeometry, RayFromInsideABoxHitsAtZero) {
