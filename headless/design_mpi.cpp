@@ -5,6 +5,7 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -96,6 +97,9 @@ int run_design_mpi(const DesignArgs& args) {
   }
   int code = kExitOk;
   bool task_sent = false;
+  // declared before the evaluator: its simulating thread may still be in a run when an error unwinds
+  std::unique_ptr<World> world;
+  std::unique_ptr<WaitsFiles> files;
   std::unique_ptr<MpiRunEvaluator> evaluator;
   try {
     DesignJob job = open_design_job(args);
@@ -106,26 +110,26 @@ int run_design_mpi(const DesignArgs& args) {
       task_sent = true;
       code = run_design_job(job, 0, args.quiet, nullptr);
     } else {
-      const World world(*task);
-      WaitsFiles files(job.dir(), size);
+      world = std::make_unique<World>(*task);
+      files = std::make_unique<WaitsFiles>(job.dir(), size);
       const std::string label = job.settings().method == "evostick" ? "generation" : "iteration";
       auto report = [&](const IterationWaits& w) {
-        if (!args.quiet) print_line(files.waits().summary(w, label));
-        files.write();
+        if (!args.quiet) print_line(files->waits().summary(w, label));
+        files->write();
       };
       mpi_send_task(size, job.settings().task_text);
       task_sent = true;
-      evaluator = std::make_unique<MpiRunEvaluator>(world, size, [&](const BatchRecord& b) {
-        if (auto closed = files.waits().add(b)) report(*closed);
+      evaluator = std::make_unique<MpiRunEvaluator>(*world, size, [&](const BatchRecord& b) {
+        if (auto closed = files->waits().add(b)) report(*closed);
       });
       code = run_design_job(job, 0, args.quiet, evaluator.get());
-      if (auto closed = files.waits().finish()) report(*closed);
-      files.write();
+      if (auto closed = files->waits().finish()) report(*closed);
+      files->write();
       const auto costs = evaluator->measure_messages(200);
-      files.write_messages(costs);
+      files->write_messages(costs);
       const auto stats = evaluator->stop_workers();
       evaluator.reset();
-      const IterationWaits t = files.waits().totals();
+      const IterationWaits t = files->waits().totals();
       const double slot_time = size * t.wall_s;
       std::printf("mpi: %d ranks, all simulating (rank 0 on a thread beside its dispatcher): slots busy %.1f %%, "
                   "waiting at the race's synchronisation points %.1f %%, for hand-over %.1f %%, for the optimiser %.1f %%; "
