@@ -24,7 +24,12 @@ std::string dir(const std::string& name) {
   return d;
 }
 
-bool have_mpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+// Release stage only: Open MPI's allocations left at MPI_Finalize would be LeakSanitizer reports
+// (./studio test sets ASAN_OPTIONS for its sanitizer stage), and its end-to-end designs repeat
+// simulations the sanitizer stage already runs
+bool have_mpirun() {
+  return std::getenv("ASAN_OPTIONS") == nullptr && std::system("command -v mpirun >/dev/null 2>&1") == 0;
+}
 
 std::string mpirun(int ranks) {
   return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(ranks) +
@@ -58,7 +63,7 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& path
 double number(const std::map<std::string, std::string>& row, const std::string& name) { return std::stod(row.at(name)); }
 
 TEST(DesignMpi, SameDesignAsThreadsWithTheWaitsOfEveryIteration) {
-  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  if (!have_mpirun()) GTEST_SKIP() << "no mpirun, or a sanitizer build";
   const std::string threads = dir("threads"), ranks = dir("ranks");
   auto t = run_cli("design --method chocolate --task smoke --budget 1500 --seed 3 --jobs 2 --quiet --out " + threads);
   ASSERT_EQ(t.exit_code, 0) << t.err;
@@ -99,7 +104,7 @@ TEST(DesignMpi, SameDesignAsThreadsWithTheWaitsOfEveryIteration) {
 }
 
 TEST(DesignMpi, OneRankSimulatesAlone) {
-  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  if (!have_mpirun()) GTEST_SKIP() << "no mpirun, or a sanitizer build";
   const std::string threads = dir("one_threads"), one = dir("one");
   ASSERT_EQ(run_cli("design --method vanilla --task smoke --budget 300 --seed 5 --jobs 1 --quiet --out " + threads).exit_code, 0);
   std::string out;
@@ -109,7 +114,7 @@ TEST(DesignMpi, OneRankSimulatesAlone) {
 }
 
 TEST(DesignMpi, KilledByTheSchedulerThenResumedUnderMpirun) {
-  if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed";
+  if (!have_mpirun()) GTEST_SKIP() << "no mpirun, or a sanitizer build";
   const std::string whole = dir("whole"), killed = dir("killed");
   const std::string args = "design --method chocolate --task smoke --budget 3000 --seed 9 --quiet --mpi --out ";
   ASSERT_EQ(run_cli("design --method chocolate --task smoke --budget 3000 --seed 9 --quiet --out " + whole).exit_code, 0);
