@@ -100,7 +100,7 @@ void register_design(CLI::App& app, Action& action) {
   c->add_option("--jobs", a->jobs, "worker threads (default: one per core)")->check(CLI::Range(1, 1024));
   c->add_option("--out", a->out, "output directory (must not exist; default design-METHOD-TASK-sSEED)");
   c->add_option("--resume", a->resume, "finish an interrupted design in this directory (all settings are read back)");
-  c->add_flag("--mpi", a->mpi, "distribute the runs over MPI ranks (launch with mpirun); rank 0 optimises");
+  c->add_flag("--mpi", a->mpi, "distribute the runs over MPI ranks (launch with mpirun): rank 0 optimises and simulates on a second thread, every rank runs one simulation at a time (--jobs is not used); docs/cluster.md");
   c->add_option("--min-survival", a->min_survival, "race survivors (default: Vanilla 1, Chocolate floor(2 + log2 d))");
   c->add_flag("--post-selection", a->post_selection, "Chocolate: race the elites of all iterations at the end (irace 4.x)");
   c->add_flag("--elitist", a->elitist, "Chocolate: elitist racing of irace >= 2 (elites keep their runs, are protected)");
