@@ -20,7 +20,7 @@ void for_each_near_static(const StaticGeometry& g, Vec2 p, double reach, F&& f) 
   const double wall_free = a - kR - reach;
   const bool walls_far = wall_free > 0 && length_squared(p) < wall_free * wall_free;
   if (!walls_far) {
-    for (int side = 0; side < 12; ++side)
+    for (int side = 0; side < StaticGeometry::kWallCount; ++side)
       if (a - dot(p, g.arena().normal(side)) - kR <= reach) f(g.boxes()[side]);
   }
   for (const StaticBox& b : g.obstacle_boxes())

@@ -59,7 +59,7 @@ StaticGeometry::StaticGeometry(const TaskDefinition& task) : task_(&task), arena
   const double t = task.arena.wall_thickness_m;
   // walls: inner face on the side, length of the outer side so the corners close
   const double wall_length = 2 * (a + t) * std::tan(std::numbers::pi / 12);
-  for (int k = 0; k < 12; ++k) {
+  for (int k = 0; k < kWallCount; ++k) {
     StaticBox w;
     const double yaw = k * std::numbers::pi / 6;
     w.box = {arena_.normal(k) * (a + t / 2), {t, wall_length}, yaw};
@@ -100,7 +100,6 @@ StaticGeometry::StaticGeometry(const TaskDefinition& task) : task_(&task), arena
     b.height = o.height;
     b.cos_yaw = std::cos(o.footprint.yaw);
     b.sin_yaw = std::sin(o.footprint.yaw);
-    obstacle_indices_.push_back(static_cast<int>(boxes_.size()));
     boxes_.push_back(b);
   }
 }
@@ -154,22 +153,21 @@ bool StaticGeometry::blocks_light(Vec2 a, Vec2 b, double bz) const {
       if (blocks(box)) return true;
     return false;
   }
-  for (int i : obstacle_indices_)
-    if (blocks(boxes_[i])) return true;
+  for (const StaticBox& box : obstacle_boxes())
+    if (blocks(box)) return true;
   return false;
 }
 
 bool StaticGeometry::blocks_horizontal(Vec2 a, Vec2 b, double h) const {
   // a segment between two interior points never crosses a wall of the convex arena
-  for (int i : obstacle_indices_) {
-    const StaticBox& box = boxes_[i];
+  for (const StaticBox& box : obstacle_boxes())
     if (box.height > h && segment_enters_box(box, a, b) >= 0) return true;
-  }
   return false;
 }
 
 double StaticGeometry::floor_luminance(Vec2 p) const {
-  // inside the inscribed circle a point is inside the arena: the 12 half-planes only near the walls
+  // Dodecagon::contains's own inscribed-circle test, inlined here: most of the three points per robot
+  // and tick are well inside, and the call cost more than the test
   const double inscribed = arena_.apothem();
   if (length_squared(p) >= inscribed * inscribed && !arena_.contains(p)) return task_->floor_base;
   for (const PatchBounds& b : patches_top_down_) {

@@ -26,8 +26,9 @@ class StaticGeometry {
 
   const Dodecagon& arena() const { return arena_; }
   const std::vector<StaticBox>& boxes() const { return boxes_; }
-  /// the obstacles alone: the boxes after the 12 walls
-  std::span<const StaticBox> obstacle_boxes() const { return std::span(boxes_).subspan(12); }
+  static constexpr int kWallCount = 12;  ///< boxes_[0..11] are the walls, side k at index k
+  /// the obstacles alone: the boxes after the walls
+  std::span<const StaticBox> obstacle_boxes() const { return std::span(boxes_).subspan(kWallCount); }
   const TaskDefinition& task() const { return *task_; }
 
   /// distance from p to the nearest static shape (walls and obstacles)
@@ -47,7 +48,6 @@ class StaticGeometry {
   const TaskDefinition* task_;
   Dodecagon arena_;
   std::vector<StaticBox> boxes_;
-  std::vector<int> obstacle_indices_;
   /// the patches last to first (the last one containing a point decides), each with a box that
   /// holds it, so that most floor queries are answered by two comparisons per patch
   struct PatchBounds {

@@ -24,8 +24,8 @@ void ReferenceModel12::update(const RawReadings& r) {
   current_.clear();
   // the simulator delivers at most one packet per sender, in sender order: then the per-sender map
   // is the packets themselves, less the own id and zero bearings
-  auto strictly_before = [](const RabPacket& a, const RabPacket& b) { return a.sender >= b.sender; };
-  if (std::adjacent_find(r.packets.begin(), r.packets.end(), strictly_before) == r.packets.end()) {
+  auto out_of_order = [](const RabPacket& a, const RabPacket& b) { return a.sender >= b.sender; };
+  if (std::adjacent_find(r.packets.begin(), r.packets.end(), out_of_order) == r.packets.end()) {
     for (const RabPacket& p : r.packets)
       if (p.sender != own_id_ && p.bearing != 0.0) current_.push_back(p);
   } else {
