@@ -35,7 +35,9 @@ bool PlaybackController::load(std::shared_ptr<const World> world, std::shared_pt
   ++load_serial_;  // the run thread is gone: nothing queued by it belongs to what comes now
   playing_ = false;
   if (was_playing) emit playingChanged(false);
-  auto sim = Simulation::create(*world, *design, seed);
+  SimulationOptions options;
+  options.sense_unread = true;  // the inspector shows every raw reading
+  auto sim = Simulation::create(*world, *design, seed, options);
   if (!sim) {
     if (error) *error = QString::fromStdString(sim.error().message);
     sim_.reset();

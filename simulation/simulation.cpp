@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/modules/sensor_needs.h"
 #include "simulation/epuck_geometry.h"
 #include "simulation/placement.h"
 #include "simulation/sensor_models.h"
@@ -15,6 +16,9 @@ constexpr double kR = epuck::kRadius;
 // pairs closer than this may touch within the next tick (two robots at 0.16 m/s, noise margin)
 constexpr double kContactReach = 2 * kR + 2 * 0.16 * 1.3 * 0.1;
 constexpr double kCloseReach = epuck::kProxReach + kR;
+// |N(0,1)| from RandomStream::normal never exceeds sqrt(−2 ln 2^−53) = 8.572
+constexpr double kMaxNormal = 8.6;
+constexpr unsigned kNeedPackets = kNeedNeighbours | kNeedRabVector;
 
 Vec2 position(const Pose& p) { return {p.x, p.y}; }
 
@@ -153,8 +157,17 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
   // tick 1 commands are zero, so its act phase needs no contact pairs
 }
 
+unsigned Simulation::needs_of(const Design& controller) const {
+  if (options_.sense_unread || controller.kind != Design::Kind::Fsm) return kNeedAll;
+  return controller.compiled.needs;
+}
+
 void Simulation::restart_controllers(const Design& controller) {
   controller_ = &controller;
+  phase_needs_ = needs_of(controller);
+  // a pre-run is always followed by the design
+  future_needs_ = phase_needs_ | (&controller == &design_ ? 0u : needs_of(design_));
+  needs_.assign(n_, phase_needs_);
   for (int i = 0; i < n_; ++i) rm_[i].reset(static_cast<uint8_t>(i + 1));
   if (controller.kind == Design::Kind::Fsm)
     for (auto& e : executors_) e.reset(&controller.compiled);
@@ -196,9 +209,16 @@ void Simulation::act_and_move() {
     RandomStream& rng = streams_[i].wheels;
     double l = std::clamp(commands_[i].left, -kMaxWheelSpeed, kMaxWheelSpeed);
     double r = std::clamp(commands_[i].right, -kMaxWheelSpeed, kMaxWheelSpeed);
-    const double nl = rng.normal(), nr = rng.normal();  // drawn every tick, so streams stay aligned
-    l *= draws_[i].wheel_gain[0] * (1 + options_.wheel_noise_sd * nl);
-    r *= draws_[i].wheel_gain[1] * (1 + options_.wheel_noise_sd * nr);
+    const double gl = draws_[i].wheel_gain[0], gr = draws_[i].wheel_gain[1];
+    if (l == 0 && r == 0 && !std::signbit(gl) && !std::signbit(gr) &&
+        std::abs(options_.wheel_noise_sd) * kMaxNormal < 1) {
+      // ±0 × a non-negative factor is the same ±0: the two normals (2 uniforms each) are dropped
+      rng.discard(4);
+    } else {
+      const double nl = rng.normal(), nr = rng.normal();  // drawn every tick, so streams stay aligned
+      l *= gl * (1 + options_.wheel_noise_sd * nl);
+      r *= gr * (1 + options_.wheel_noise_sd * nr);
+    }
     const double v = (l + r) / 2;
     omega_[i] = (r - l) / epuck::kWheelDistance;
     velocity_[i] = heading_[i] * v;
@@ -234,7 +254,11 @@ void Simulation::media() {
     p.range_cm = std::max(0.0, p.range_cm + draws_[receiver].rab_bias_cm + options_.rab_range_noise_cm * rng.normal());
     p.bearing = wrap_signed(p.bearing + options_.rab_bearing_noise_rad * rng.normal());
   };
+  const bool rab_read = (future_needs_ & kNeedPackets) != 0;
   for (int i = 0; i < n_; ++i) {
+    needs_[i] = controller_->kind == Design::Kind::Fsm && !options_.sense_unread
+                    ? executors_[i].needs() | (phase_needs_ & kNeedsWithHistory)
+                    : kNeedAll;
     packets_[i].clear();
     close_[i].clear();
     shade_[i].clear();
@@ -262,10 +286,15 @@ void Simulation::media() {
         shade_[i].push_back(j);
         shade_[j].push_back(i);
       }
-      if (d > range) continue;
+      if (d > range || !rab_read) continue;
       // one loss draw per in-range (sender, receiver) pair, in sender-id order per receiver
-      const bool to_j = !(streams_[j].rab_loss.uniform() < loss);
-      const bool to_i = !(streams_[i].rab_loss.uniform() < loss);
+      bool to_j = !(streams_[j].rab_loss.uniform() < loss);
+      bool to_i = !(streams_[i].rab_loss.uniform() < loss);
+      // a packet its receiver does not read this tick is not built (noise draws depend on delivery)
+      if (!noisy) {
+        to_j = to_j && (needs_[j] & kNeedPackets);
+        to_i = to_i && (needs_[i] & kNeedPackets);
+      }
       if (!to_i && !to_j) continue;
       bool blocked = world_.geometry.blocks_horizontal(pi, pj, epuck::kRabHeight);
       const double lo_x = std::min(pi.x, pj.x) - kR, hi_x = std::max(pi.x, pj.x) + kR;
@@ -408,9 +437,14 @@ void Simulation::sense_ground(int i) {
 }
 
 void Simulation::sense(int i) {
-  sense_proximity(i);
-  sense_light(i);
-  sense_ground(i);
+  const unsigned m = needs_[i];
+  // an unread sensor's noise draws are dropped while a later tick may read its stream
+  if (m & kNeedProximity) sense_proximity(i);
+  else if (future_needs_ & kNeedProximity) streams_[i].prox.discard(8);
+  if (m & kNeedLight) sense_light(i);
+  else if (future_needs_ & kNeedLight) streams_[i].light.discard(8);
+  if (m & kNeedGround) sense_ground(i);
+  else if (future_needs_ & kNeedGround) streams_[i].ground.discard(3);
   readings_[i].packets = packets_[i];
   rm_[i].update(readings_[i]);
 }

@@ -46,6 +46,8 @@ class Simulation {
   /// current PFSM state per robot (0 for networks)
   std::span<const int> states() const { return states_; }
   const ReferenceModel12& processing(int robot) const { return rm_[robot]; }
+  /// this tick's raw readings; a sensor the controller did not read this tick keeps an older value
+  /// unless SimulationOptions::sense_unread
   const RawReadings& readings(int robot) const { return readings_[robot]; }
   WheelCommand command(int robot) const { return commands_[robot]; }
   /// hash of every pose and state so far: a fingerprint for determinism tests
@@ -72,6 +74,7 @@ class Simulation {
   double static_overlap(int i) const;
   void warm_up(const Design& controller, int ticks);
   void restart_controllers(const Design& controller);
+  unsigned needs_of(const Design& controller) const;
 
   const World& world_;
   const Design& design_;
@@ -99,6 +102,11 @@ class Simulation {
   std::vector<ReferenceModel12> rm_;
   std::vector<PfsmExecutor> executors_;
   std::vector<WheelCommand> commands_;
+  // sensors nobody reads are not computed; their streams still advance while a later tick of the
+  // run may read them, so every reading that is taken is the one a full sensing would give
+  unsigned phase_needs_ = 0;   ///< SensorNeed bits the current controller may read
+  unsigned future_needs_ = 0;  ///< ... this or any later phase of the run may read
+  std::vector<unsigned> needs_;  ///< per robot, what its controller reads this tick
   std::vector<RawReadings> readings_;
   std::vector<std::vector<RabPacket>> packets_;
   std::vector<std::vector<int>> close_;  ///< robots within proximity reach, per robot

@@ -47,6 +47,9 @@ struct SimulationOptions {
   /// start from these poses (robot i at index i) instead of the task's random placement
   std::vector<Pose> initial_poses;
   ModelPerturbation perturbation;
+  /// compute every sensor on every tick, also those the controller does not read then (for
+  /// displays of the raw readings); scores and poses are the same either way
+  bool sense_unread = false;
 };
 
 }  // namespace automode

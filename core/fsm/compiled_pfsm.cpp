@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "core/modules/behaviours.h"
+#include "core/modules/sensor_needs.h"
 
 namespace automode {
 
@@ -38,7 +39,9 @@ CompiledPfsm CompiledPfsm::compile(const Pfsm& fsm) {
         ce.params.beta = p;
       }
       c.edges.push_back(ce);
+      cs.edge_needs |= condition_needs(e.condition);
     }
+    c.needs |= behaviour_needs(cs.behaviour) | cs.edge_needs;
     c.states.push_back(cs);
   }
   return c;

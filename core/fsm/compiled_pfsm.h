@@ -19,12 +19,15 @@ struct CompiledState {
   int gain = 0;  ///< r for Exploration, α for Attraction, ρ for Repulsion
   int first_edge = 0;
   int edge_count = 0;
+  unsigned edge_needs = 0;  ///< SensorNeed bits its outgoing conditions read
 };
 
 struct CompiledPfsm {
   std::vector<CompiledState> states;
   std::vector<CompiledEdge> edges;
   int max_edges = 0;
+  unsigned needs = 0;  ///< SensorNeed bits any state's behaviour or condition reads
+
 
   static CompiledPfsm compile(const Pfsm& fsm);
 };

@@ -15,6 +15,8 @@ class PfsmExecutor {
   /// One control step: behaviour of the current state, then (unless just entered) the transitions.
   WheelCommand step(const ReferenceModel12& rm, RandomStream& control);
   int state() const { return state_; }
+  /// SensorNeed bits the next step() reads: its state's behaviour, and its conditions unless entering
+  unsigned needs() const;
 
  private:
   const CompiledPfsm* fsm_ = nullptr;

@@ -60,6 +60,10 @@ class RandomStream {
     s_[3] = rotl(s_[3], 45);
     return result;
   }
+  /// advances the stream past `count` outputs, as if they had been drawn and dropped
+  void discard(int count) {
+    for (int k = 0; k < count; ++k) next();
+  }
   /// u ∈ [0, 1) from the top 53 bits
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double a, double b) { return a + (b - a) * uniform(); }

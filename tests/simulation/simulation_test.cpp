@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "simulation/epuck_geometry.h"
+#include "core/fsm/fsm_reader.h"
 #include "simulation/evaluation.h"
+#include "simulation/pseudo_reality.h"
 #include "test_worlds.h"
 
 namespace automode {
@@ -233,6 +235,79 @@ TEST(Simulation, ObjectiveNowFollowsTheRunAndEndsAtTheFinalScore) {
   const double now = s->objective_now().value;
   EXPECT_DOUBLE_EQ(now, 0);
   EXPECT_DOUBLE_EQ(now, s->finish_objective().value);
+}
+
+// Sensors the controller does not read are skipped (docs/decisions.md, "Sensors nobody reads"):
+// the run must be the one a full sensing gives, pose for pose and state for state.
+uint64_t hash_of(const World& w, const std::string& fsm, uint64_t seed, SimulationOptions o) {
+  auto r = read_fsm(fsm);
+  EXPECT_TRUE(r.ok()) << fsm;
+  const Design d = Design::from_fsm(r->fsm);
+  auto e = evaluate_run(w, d, seed, o);
+  EXPECT_TRUE(e.ok());
+  return e.ok() ? e->state_hash : 0;
+}
+
+const std::vector<std::string> kNeedsFsms = {
+    // F4: every sensor, each read by some states only
+    "--nstates 4 --s0 0 --rwm0 20 --n0 2 --n0x0 0 --c0x0 0 --p0x0 0.9 --n0x1 1 --c0x1 3 --p0x1 3 --w0x1 2.5 --s1 1 "
+    "--n1 1 --n1x0 0 --c1x0 5 --p1x0 0.02 --s2 4 --att2 3 --n2 1 --n2x0 2 --c2x0 4 --p2x0 2 --w2x0 5 --s3 3 --n3 2 "
+    "--n3x0 1 --c3x0 0 --p3x0 1 --n3x1 0 --c3x1 2 --p3x1 0.5",
+    // neighbour count without any RAB vector: packets for the robots testing it only
+    "--nstates 2 --s0 1 --n0 1 --n0x0 0 --c0x0 3 --p0x0 2 --w0x0 3 --s1 0 --rwm1 5 --n1 1 --n1x0 0 --c1x0 4 --p1x0 2 --w1x0 3",
+    // phototaxis and stop by chance: light for some robots, no RAB, no ground
+    "--nstates 2 --s0 2 --n0 1 --n0x0 0 --c0x0 5 --p0x0 0.05 --s1 1 --n1 1 --n1x0 0 --c1x0 5 --p1x0 0.1",
+    // repulsion and a gray-floor exit: RAB vector and ground on every tick
+    "--nstates 2 --s0 5 --rep0 3 --n0 1 --n0x0 0 --c0x0 1 --p0x0 0.3 --s1 3 --n1 1 --n1x0 0 --c1x0 2 --p1x0 0.2",
+    // stop forever: no sensor at all
+    "--nstates 1 --s0 1",
+};
+
+TEST(Simulation, SkippingUnreadSensorsLeavesEveryRunAsFullSensingHasIt) {
+  for (const char* task : {"aac", "sca", "foraging"}) {
+    const World w(testing::builtin(task));
+    for (const std::string& fsm : kNeedsFsms) {
+      SimulationOptions lazy, full;
+      full.sense_unread = true;
+      EXPECT_EQ(hash_of(w, fsm, 3, lazy), hash_of(w, fsm, 3, full)) << task << ": " << fsm;
+    }
+  }
+}
+
+TEST(Simulation, SkippingUnreadSensorsHoldsWithRabNoiseAndAPreRun) {
+  const World w(testing::builtin("aac"));
+  auto pseudo = pseudo_reality_options(default_pseudo_reality(), w.task);
+  ASSERT_TRUE(pseudo.ok());
+  ASSERT_GT(pseudo->perturbation.warmup_ticks, 0);  // the pre-run reads other sensors than the design
+  SimulationOptions noisy;
+  noisy.rab_range_noise_cm = 2;
+  noisy.rab_bearing_noise_rad = 0.1;
+  for (SimulationOptions lazy : {*pseudo, noisy}) {
+    SimulationOptions full = lazy;
+    full.sense_unread = true;
+    for (const std::string& fsm : kNeedsFsms)
+      EXPECT_EQ(hash_of(w, fsm, 5, lazy), hash_of(w, fsm, 5, full)) << fsm;
+  }
+}
+
+TEST(Simulation, SensingEverythingShowsReadingsTheControllerDoesNotRead) {
+  const World w(make_task(1, 2, 0.66, R"("lights": [{"position": [0, 0.5, 0.3], "intensity": 2}])"));
+  auto r = read_fsm("--nstates 1 --s0 1");  // stop reads nothing
+  ASSERT_TRUE(r.ok());
+  const Design stop = Design::from_fsm(r->fsm);
+  SimulationOptions o = noise_free({{0, 0, std::numbers::pi / 2}});
+  auto lazy = start(w, stop, o);
+  o.sense_unread = true;
+  auto full = start(w, stop, o);
+  lazy->step();
+  full->step();
+  double lazy_sum = 0, full_sum = 0;
+  for (int k = 0; k < 8; ++k) {
+    lazy_sum += lazy->readings(0).light[k];
+    full_sum += full->readings(0).light[k];
+  }
+  EXPECT_EQ(lazy_sum, 0);
+  EXPECT_GT(full_sum, 0);
 }
 
 }  // namespace
