@@ -108,6 +108,9 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
     for (double& g : d.wheel_gain) g = pseudo.uniform(pert.wheel_gain_min, pert.wheel_gain_max);
     for (double& g : d.prox_gain) g = pseudo.uniform(pert.proximity_gain_min, pert.proximity_gain_max);
     d.rab_bias_cm = pseudo.uniform(pert.rab_range_bias_min_cm, pert.rab_range_bias_max_cm);
+    // ±0 × a non-negative factor is the same ±0, and 1 + σ·n > 0 when σ·|n|max < 1
+    d.zero_stays_zero = !std::signbit(d.wheel_gain[0]) && !std::signbit(d.wheel_gain[1]) &&
+                        std::abs(options.wheel_noise_sd) * kMaxNormal < 1;
   }
   const SensorDirections& labelled = sensor_directions();
   for (int k = 0; k < 8; ++k) {
@@ -209,15 +212,12 @@ void Simulation::act_and_move() {
     RandomStream& rng = streams_[i].wheels;
     double l = std::clamp(commands_[i].left, -kMaxWheelSpeed, kMaxWheelSpeed);
     double r = std::clamp(commands_[i].right, -kMaxWheelSpeed, kMaxWheelSpeed);
-    const double gl = draws_[i].wheel_gain[0], gr = draws_[i].wheel_gain[1];
-    if (l == 0 && r == 0 && !std::signbit(gl) && !std::signbit(gr) &&
-        std::abs(options_.wheel_noise_sd) * kMaxNormal < 1) {
-      // ±0 × a non-negative factor is the same ±0: the two normals (2 uniforms each) are dropped
-      rng.discard(4);
+    if (l == 0 && r == 0 && draws_[i].zero_stays_zero) {
+      rng.discard(4);  // the two normals (2 uniforms each), without their log and cos
     } else {
       const double nl = rng.normal(), nr = rng.normal();  // drawn every tick, so streams stay aligned
-      l *= gl * (1 + options_.wheel_noise_sd * nl);
-      r *= gr * (1 + options_.wheel_noise_sd * nr);
+      l *= draws_[i].wheel_gain[0] * (1 + options_.wheel_noise_sd * nl);
+      r *= draws_[i].wheel_gain[1] * (1 + options_.wheel_noise_sd * nr);
     }
     const double v = (l + r) / 2;
     omega_[i] = (r - l) / epuck::kWheelDistance;
@@ -255,16 +255,18 @@ void Simulation::media() {
     p.bearing = wrap_signed(p.bearing + options_.rab_bearing_noise_rad * rng.normal());
   };
   const bool rab_read = (future_needs_ & kNeedPackets) != 0;
+  const bool per_state = controller_->kind == Design::Kind::Fsm && !options_.sense_unread;
+  const unsigned history = phase_needs_ & kNeedsWithHistory;
   for (int i = 0; i < n_; ++i) {
-    needs_[i] = controller_->kind == Design::Kind::Fsm && !options_.sense_unread
-                    ? executors_[i].needs() | (phase_needs_ & kNeedsWithHistory)
-                    : kNeedAll;
+    needs_[i] = per_state ? executors_[i].needs() | history : kNeedAll;
     packets_[i].clear();
     close_[i].clear();
     shade_[i].clear();
     x_[i] = poses_[i].x;
     y_[i] = poses_[i].y;
   }
+  const unsigned* const need = needs_.data();
+  const unsigned delivered = noisy ? kNeedPackets : 0u;  // every delivery draws RAB noise
   const bool shade_lists = shade_reach_ <= far;
   contact_pairs_.clear();
   tick_max_robot_robot_ = 0;
@@ -290,11 +292,9 @@ void Simulation::media() {
       // one loss draw per in-range (sender, receiver) pair, in sender-id order per receiver
       bool to_j = !(streams_[j].rab_loss.uniform() < loss);
       bool to_i = !(streams_[i].rab_loss.uniform() < loss);
-      // a packet its receiver does not read this tick is not built (noise draws depend on delivery)
-      if (!noisy) {
-        to_j = to_j && (needs_[j] & kNeedPackets);
-        to_i = to_i && (needs_[i] & kNeedPackets);
-      }
+      // a packet its receiver does not read this tick is not built (unless noise draws depend on it)
+      to_j = to_j && ((need[j] | delivered) & kNeedPackets);
+      to_i = to_i && ((need[i] | delivered) & kNeedPackets);
       if (!to_i && !to_j) continue;
       bool blocked = world_.geometry.blocks_horizontal(pi, pj, epuck::kRabHeight);
       const double lo_x = std::min(pi.x, pj.x) - kR, hi_x = std::max(pi.x, pj.x) + kR;

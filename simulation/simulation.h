@@ -94,6 +94,7 @@ class Simulation {
     double wheel_gain[2] = {1, 1};
     std::array<double, 8> prox_gain{};
     double rab_bias_cm = 0;
+    bool zero_stays_zero = false;  ///< a (±0, ±0) command stays (±0, ±0) through the wheel noise
   };
   std::vector<RobotDraws> draws_;
   std::array<double, 8> ray_angle_{}, ray_c_{}, ray_s_{};

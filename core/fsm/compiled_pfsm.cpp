@@ -41,7 +41,8 @@ CompiledPfsm CompiledPfsm::compile(const Pfsm& fsm) {
       c.edges.push_back(ce);
       cs.edge_needs |= condition_needs(e.condition);
     }
-    c.needs |= behaviour_needs(cs.behaviour) | cs.edge_needs;
+    cs.behaviour_needs = behaviour_needs(cs.behaviour);
+    c.needs |= cs.behaviour_needs | cs.edge_needs;
     c.states.push_back(cs);
   }
   return c;

@@ -19,7 +19,8 @@ struct CompiledState {
   int gain = 0;  ///< r for Exploration, α for Attraction, ρ for Repulsion
   int first_edge = 0;
   int edge_count = 0;
-  unsigned edge_needs = 0;  ///< SensorNeed bits its outgoing conditions read
+  unsigned behaviour_needs = 0;  ///< SensorNeed bits its behaviour reads
+  unsigned edge_needs = 0;       ///< SensorNeed bits its outgoing conditions read
 };
 
 struct CompiledPfsm {

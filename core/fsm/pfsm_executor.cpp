@@ -1,7 +1,5 @@
 #include "core/fsm/pfsm_executor.h"
 
-#include "core/modules/sensor_needs.h"
-
 namespace automode {
 
 void PfsmExecutor::reset(const CompiledPfsm* fsm) {
@@ -11,14 +9,6 @@ void PfsmExecutor::reset(const CompiledPfsm* fsm) {
   order_.clear();
   order_.reserve(fsm->max_edges);
   exploration_ = {};
-}
-
-unsigned PfsmExecutor::needs() const {
-  const CompiledState& s = fsm_->states[state_];
-  // a turning Exploration steps on without looking; entering resets the turn
-  const bool turning = s.behaviour == kExploration && !entering_ && exploration_.turning;
-  const unsigned behaviour = turning ? 0u : behaviour_needs(s.behaviour);
-  return entering_ ? behaviour : behaviour | s.edge_needs;
 }
 
 WheelCommand PfsmExecutor::step(const ReferenceModel12& rm, RandomStream& control) {

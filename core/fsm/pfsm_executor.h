@@ -16,7 +16,13 @@ class PfsmExecutor {
   WheelCommand step(const ReferenceModel12& rm, RandomStream& control);
   int state() const { return state_; }
   /// SensorNeed bits the next step() reads: its state's behaviour, and its conditions unless entering
-  unsigned needs() const;
+  unsigned needs() const {
+    const CompiledState& s = fsm_->states[state_];
+    if (entering_) return s.behaviour_needs;
+    // a turning Exploration steps on without looking (entering resets the turn)
+    const bool turning = s.behaviour == kExploration && exploration_.turning;
+    return (turning ? 0u : s.behaviour_needs) | s.edge_needs;
+  }
 
  private:
   const CompiledPfsm* fsm_ = nullptr;
