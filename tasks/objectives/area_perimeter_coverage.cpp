@@ -52,7 +52,10 @@ AreaPerimeterTerms AreaPerimeterCoverage::terms(std::span<const Pose> poses) con
 ObjectiveResult AreaPerimeterCoverage::evaluate(std::span<const Pose> poses) const {
   const AreaPerimeterTerms t = terms(poses);
   ObjectiveResult r{t.mean_area / params_.c_a + t.mean_perimeter / params_.c_p, {}};
+  // the paper's rule (either kind missing) for the analysis, and which kind is missing for users
   if (t.area_failed || t.perimeter_failed) r.flags.push_back("major_failure");
+  if (t.area_failed) r.flags.push_back("no_robot_in_square");
+  if (t.perimeter_failed) r.flags.push_back("no_robot_on_perimeter");
   return r;
 }
 

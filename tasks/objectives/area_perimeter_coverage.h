@@ -2,7 +2,8 @@
 /// area_perimeter_coverage (tasks.md §4.4, §8), SPC: F = E[d_a]/c_a + E[d_p]/c_p at t = T, with d_a
 /// the distance from a point of the square to the closest robot inside it and d_p the distance from
 /// a point of the circle to the closest robot on the perimeter (|r_i − r| ≤ tolerance). A missing
-/// kind of robot is a major failure: flag "major_failure" and the fallback mean.
+/// kind of robot is a major failure: flag "major_failure" (the paper's and/or rule) with
+/// "no_robot_in_square" and/or "no_robot_on_perimeter" saying which, and the fallback mean.
 #include <span>
 
 #include "core/geometry/pose.h"

@@ -58,13 +58,14 @@ TEST(AreaPerimeterCoverage, MajorFailuresUseTheFallbacks) {
   const AreaPerimeterCoverage def({});
   const ObjectiveResult no_square = def.evaluate(on_circle());
   EXPECT_NEAR(no_square.value, 0.85 / 0.08 + 0.0522 / 0.06, 0.001);
-  EXPECT_EQ(no_square.flags, std::vector<std::string>{"major_failure"});
+  EXPECT_EQ(no_square.flags, (std::vector<std::string>{"major_failure", "no_robot_in_square"}));
   const ObjectiveResult no_circle = def.evaluate(square_grid());
   EXPECT_NEAR(no_circle.value, 0.0764 / 0.08 + 0.6 / 0.06, 0.001);
-  EXPECT_EQ(no_circle.flags, std::vector<std::string>{"major_failure"});
+  EXPECT_EQ(no_circle.flags, (std::vector<std::string>{"major_failure", "no_robot_on_perimeter"}));
   const ObjectiveResult none = def.evaluate(std::vector<Pose>{{0, 0.9, 0}});
   EXPECT_DOUBLE_EQ(none.value, 20.625);
-  EXPECT_EQ(none.flags, std::vector<std::string>{"major_failure"});
+  EXPECT_EQ(none.flags,
+            (std::vector<std::string>{"major_failure", "no_robot_in_square", "no_robot_on_perimeter"}));
   EXPECT_DOUBLE_EQ(def.start(20, 1200)->finish().value, 20.625);
 }
 
