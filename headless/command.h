@@ -26,6 +26,8 @@ void register_controller(CLI::App& app, Action& action);
 void register_study(CLI::App& app, Action& action);
 /// `study analyze`, added to the `study` subcommand (study_analyze_command.cpp)
 void register_study_analyze(CLI::App& study_app, Action& action);
+/// `fidelity --reference FILE.csv`: another simulator's scores against this one's (fidelity_command.cpp)
+void register_fidelity(CLI::App& app, Action& action);
 /// the embedded default job run by `automode` with no command
 int run_main_job();
 

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   register_export(app, action);
   register_study(app, action);
   register_controller(app, action);
+  register_fidelity(app, action);
 
   std::vector<std::string> args = normalise_arguments(argc, argv);
   std::vector<std::string> reversed(args.rbegin(), args.rend() - 1);  // CLI11 takes them reversed, without argv[0]

@@ -1,7 +1,6 @@
 // automode study analyze DIR [-o REPORT_DIR] [--rank-within-task]: the study's statistics and report
 // (protocol-and-analysis.md §5). The painters are Qt (views/), so this one command starts a
 // QGuiApplication, on the offscreen platform unless the user chose one.
-#include <QByteArray>
 #include <QGuiApplication>
 #include <QString>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include "core/protocol/study_analysis.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
+#include "headless/offscreen_qt.h"
 #include "views/study_report.h"
 
 namespace automode::cli {
@@ -23,12 +23,6 @@ struct AnalyzeArgs {
   std::string dir, report_dir;
   bool rank_within_task = false;
 };
-
-// Qt's note about a missing XDG_RUNTIME_DIR says nothing to a CLI user; everything else passes
-void quiet_qt_messages(QtMsgType type, const QMessageLogContext&, const QString& message) {
-  if (type != QtFatalMsg && message.startsWith(QStringLiteral("QStandardPaths:"))) return;
-  std::fprintf(stderr, "%s\n", qPrintable(message));
-}
 
 std::string shown(double v, int digits = 4) {
   return std::isfinite(v) ? QString::number(v, 'g', digits).toStdString() : std::string("NA");
@@ -76,12 +70,7 @@ int analyze(const AnalyzeArgs& args) {
   analysis->notes = warnings;
 
   const std::string report_dir = args.report_dir.empty() ? (fs::path(args.dir) / "report").string() : args.report_dir;
-  if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", QByteArrayLiteral("offscreen"));
-  qInstallMessageHandler(quiet_qt_messages);
-  static int argc = 1;
-  static char name[] = "automode";
-  static char* argv[] = {name, nullptr};
-  QGuiApplication app(argc, argv);  // fonts for the painters
+  const auto app = start_offscreen_qt();  // fonts for the painters
   auto written = views::write_study_report(*analysis, *info, report_dir, args.dir);
   if (!written) throw UsageError(written.error().message);
   print_summary(*analysis, report_dir, written->size());
