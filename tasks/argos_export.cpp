@@ -1,5 +1,6 @@
 #include "tasks/argos_export.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -70,6 +71,9 @@ void write_controller(XmlOut& x, const TaskDefinition& task, const ArgosExportOp
                 attr("loss_probability", num(task.rab.loss_probability)) + " calibrated=\"true\"/>");
   x.line(4, "<epuck_light implementation=\"default\" show_rays=\"false\" noise_level=\"0.05\" calibrated=\"true\"/>");
   x.line(4, "<epuck_ground implementation=\"rot_z_only\" noise_level=\"0.05\" calibrated=\"true\"/>");
+  // AutoMoDeController::Init asks for it with the other sensors; without it every robot logs
+  // "Error while initializing a Sensor!" (declared as in the demiurge scenario files)
+  x.line(4, "<epuck_omnidirectional_camera implementation=\"rot_z_only\" medium=\"leds\" show_rays=\"false\"/>");
   x.line(3, "</sensors>");
   x.line(3, "<params" + attr("fsm-config", o.fsm) + "/>");
   x.line(2, "</automode_controller>");
@@ -101,9 +105,54 @@ void write_obstacle(XmlOut& x, int index, const Obstacle& ob, int indent) {
   x.line(indent, "</box>");
 }
 
+// A task without light still needs a light entity for ARGoS's light sensor: intensity 0 has the
+// effect of none (tasks.md 2); far from the swarm, inside the arena box.
+constexpr LightSource kUnlitLight{0, -4, 0.4, 0};
+
+// ARGoS indexes every entity in grids spanning the arena box, centre ± size / 2, and stops on a
+// position outside it (CGrid::PositionToCell). The box is centred on the origin, as in the demiurge
+// files, so the floor (z = 0) lies mid-grid, and holds the walls, every light and obstacle (the loop
+// function's own too), the placement disc and the e-pucks with a margin; at least the demiurge
+// files' 10 m square.
+struct ArenaBox {
+  double side = 10;   // x and y
+  double height = 2;  // z, from −height/2 to height/2
+};
+
+ArenaBox arena_box(const TaskDefinition& task, const ArgosExport& e, const ArgosExportOptions& o) {
+  constexpr double kEpuckTop = 0.122;     // argos3-epuck: the omnidirectional camera's elevation
+  constexpr double kEpuckRadius = 0.035;  // argos3-epuck: body radius
+  constexpr double kMargin = 0.25;
+  const double outer_apothem = task.dodecagon().apothem() + task.arena.wall_thickness_m;
+  double reach = outer_apothem / std::cos(std::numbers::pi / 12);  // the walls' outer corners
+  double top = std::max(task.arena.wall_height_m, kEpuckTop);
+  auto light = [&](const LightSource& l) {
+    reach = std::max({reach, std::fabs(l.x), std::fabs(l.y)});
+    top = std::max(top, l.z);
+  };
+  auto obstacle = [&](const Obstacle& ob) {
+    reach = std::max(reach, std::hypot(ob.footprint.center.x, ob.footprint.center.y) +
+                                std::hypot(ob.footprint.size.x, ob.footprint.size.y) / 2);
+    top = std::max(top, ob.height);
+  };
+  for (const LightSource& l : task.lights) light(l);
+  if (task.lights.empty()) light(kUnlitLight);
+  for (const Obstacle& ob : task.obstacles) obstacle(ob);
+  if (e.loop_function)
+    for (const Obstacle& ob : loop_function_obstacles(*e.loop_function)) obstacle(ob);
+  reach = std::max(reach, task.placement.radius_m + kEpuckRadius);
+  for (const Pose& p : o.initial_poses) reach = std::max(reach, std::hypot(p.x, p.y) + kEpuckRadius);
+  auto half_metres_up = [](double v) { return std::ceil(v * 2) / 2; };  // readable sizes
+  return {std::max(10.0, 2 * half_metres_up(reach + kMargin)), 2 * half_metres_up(top + kMargin)};
+}
+
 void write_arena(XmlOut& x, const TaskDefinition& task, const ArgosExport& e, const ArgosExportOptions& o) {
   x.banner("Arena");
-  x.line(1, "<arena size=\"10, 10, 1\" center=\"0,0,0\">");
+  const ArenaBox box = arena_box(task, e, o);
+  x.comment(1, "ARGoS's grids span the arena box, centre +/- size/2: it holds every light, wall, obstacle and "
+               "e-puck with a margin (z from " + num(-box.height / 2) + " to " + num(box.height / 2) + " m).");
+  x.line(1, "<arena" + attr("size", num(box.side) + ", " + num(box.side) + ", " + num(box.height)) +
+                " center=\"0,0,0\">");
   x.line(2, "<floor id=\"floor\" source=\"loop_functions\" pixels_per_meter=\"300\"/>");
   if (task.patches.empty()) {
     x.comment(2, "Floor: uniform gray, no patch.");
@@ -115,9 +164,9 @@ void write_arena(XmlOut& x, const TaskDefinition& task, const ArgosExport& e, co
   }
 
   if (task.lights.empty()) {
-    // the light sensor needs a light entity; intensity 0 has the effect of none (tasks.md 2)
     x.comment(2, "The task has no light; ARGoS's light sensor needs one, so this one has intensity 0.");
-    x.line(2, "<light id=\"light\" position=\"0,-5,0.4\" orientation=\"0,0,0\" color=\"yellow\" intensity=\"0\" medium=\"leds\"/>");
+    x.line(2, "<light id=\"light\"" + attr("position", vec3(kUnlitLight.x, kUnlitLight.y, kUnlitLight.z)) +
+                  " orientation=\"0,0,0\" color=\"yellow\" intensity=\"0\" medium=\"leds\"/>");
   }
   for (size_t i = 0; i < task.lights.size(); ++i) {
     const LightSource& l = task.lights[i];
@@ -228,8 +277,7 @@ Expected<ArgosExport> export_argos(const TaskDefinition& task, const ArgosExport
   x.line(0, "<?xml version=\"1.0\" ?>");
   x.comment(0, "AutoMoDe Studio " AUTOMODE_VERSION " export: task " + task.id + " (" + task.name + "), " +
                    std::to_string(task.robot_count) + " e-pucks, " + num(task.duration_s) + " s, seed " +
-                   std::to_string(o.random_seed) + ". Run with argos3 -c FILE; the library paths assume AutoMoDe and "
-                   "experiments-loop-functions built in the current directory.");
+                   std::to_string(o.random_seed) + ". Run with argos3 -c FILE; relative library paths are relative to the directory argos3 runs in.");
   x.line(0, "<argos-configuration>");
   x.blank();
   x.banner("Framework");

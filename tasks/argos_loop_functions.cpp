@@ -202,6 +202,10 @@ std::string describe_obstacle(const Obstacle& obstacle) {
   return "box " + describe_region(Region{obstacle.footprint}) + ", " + num(obstacle.height) + " m high";
 }
 
+std::vector<Obstacle> loop_function_obstacles(const ArgosLoopFunction& loop) {
+  return loop.adds_obstacles ? reference_scene(loop.task_id).obstacles : std::vector<Obstacle>{};
+}
+
 bool added_by_loop_function(const ArgosLoopFunction& loop, const Obstacle& obstacle) {
   return loop.adds_obstacles && same_footprint(reference_scene(loop.task_id).obstacles, obstacle) != nullptr;
 }
@@ -214,7 +218,7 @@ std::vector<std::string> loop_function_differences(const ArgosLoopFunction& loop
   objective_differences(loop.task_id, task, out);
   light_notes(loop.task_id, out);
   out.push_back("placement: CoreLoopFunctions re-places every e-puck at Init and Reset, uniform in the disc of "
-                "radius dist_radius = " + num(task.placement.radius_m) + " m from ARGoS's random stream, up to 100 "
+                "radius dist_radius = " + num(task.placement.radius_m) + " m from ARGoS's random stream, up to 1000 "
                 "tries per robot; the starting poses differ from the studio's run with the same seed, and the poses "
                 "written in this file are overridden");
   return out;

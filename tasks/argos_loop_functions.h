@@ -35,6 +35,9 @@ std::vector<std::string> loop_function_differences(const ArgosLoopFunction& loop
 std::string describe_patch(const FloorPatch& patch);
 std::string describe_obstacle(const Obstacle& obstacle);
 
+/// The obstacles the loop function adds itself in Init (SCA's shelter, 0.2 m high); none for the others.
+std::vector<Obstacle> loop_function_obstacles(const ArgosLoopFunction& loop);
+
 /// True when the loop function adds this obstacle itself (same footprint; its height may differ).
 bool added_by_loop_function(const ArgosLoopFunction& loop, const Obstacle& obstacle);
 

@@ -2,12 +2,14 @@
 // ARGoS3-NEAT genome (docs/deployment.md).
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "core/fsm/automode_export.h"
 #include "core/neural/neat_genome_export.h"
 #include "core/util/number_format.h"
+#include "headless/argos_paths.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
@@ -30,8 +32,8 @@ struct ExportRequest {
   std::string output;
   uint64_t seed = 1;
   bool visualization = false;
-  std::string automode_library = ArgosExportOptions{}.automode_library;
-  std::string loop_functions_build = ArgosExportOptions{}.loop_functions_build;
+  std::optional<std::string> automode_library;  // nullopt: from the environment, the config file or the default
+  std::optional<std::string> loop_functions_build;
 };
 
 bool looks_like_number(const std::string& text) {
@@ -152,12 +154,27 @@ int run_export(ExportRequest& r) {
   auto poses = place_robots(world.geometry, task.robot_count, placement);
   if (!poses) throw UsageError("task " + task.id + ", seed " + std::to_string(r.seed) + ": " + poses.error().message);
 
+  const EnvLookup env = process_environment();
+  const ArgosPaths paths = resolve_argos_paths(r.automode_library, r.loop_functions_build, env);
+  // say where each path came from, and how to set it once when it is the default
+  auto note = [config = argos_config_path(env)](const char* what, const ArgosPath& p, const char* option,
+                                                const char* env_name, const char* key) {
+    std::cerr << "note: " << what << " " << p.value << " ("
+              << (p.source != "default" ? "from " + p.source
+                                        : "default; set " + std::string(option) + ", $" + env_name + " or \"" + key +
+                                              "\" in " + config)
+              << ")\n";
+  };
+  note("AutoMoDe library", paths.automode_library, "--automode-library", kAutomodeLibraryEnv, kAutomodeLibraryKey);
+  note("loop functions build", paths.loop_functions_build, "--loop-functions-build", kLoopFunctionsBuildEnv,
+       kLoopFunctionsBuildKey);
+
   ArgosExportOptions options;
   options.fsm = *fsm;
   options.random_seed = static_cast<uint32_t>(r.seed);
   options.initial_poses = std::move(*poses);
-  options.automode_library = r.automode_library;
-  options.loop_functions_build = r.loop_functions_build;
+  options.automode_library = paths.automode_library.value;
+  options.loop_functions_build = paths.loop_functions_build.value;
   options.visualization = r.visualization;
   auto exported = export_argos(task, options);
   if (!exported) throw UsageError(exported.error().message);
@@ -189,9 +206,14 @@ void register_export(CLI::App& app, Action& action) {
   c->add_option("-o,--output", r->output, "file to write (atomically); standard output otherwise");
   c->add_option("--seed", r->seed, "--to argos: ARGoS random_seed and the studio placement of the e-pucks (default 1)");
   c->add_flag("--visualization", r->visualization, "--to argos: a qt-opengl view instead of a headless run");
-  c->add_option("--automode-library", r->automode_library, "--to argos: path of AutoMoDe's libautomode.so");
+  const std::string config = "$XDG_CONFIG_HOME/automode-studio/argos.json (~/.config/… without XDG_CONFIG_HOME)";
+  c->add_option("--automode-library", r->automode_library,
+                std::string("--to argos: path of AutoMoDe's libautomode.so; else $") + kAutomodeLibraryEnv + ", else \"" +
+                    kAutomodeLibraryKey + "\" in " + config + ", else " + ArgosExportOptions{}.automode_library);
   c->add_option("--loop-functions-build", r->loop_functions_build,
-                "--to argos: build directory of experiments-loop-functions");
+                std::string("--to argos: build directory of experiments-loop-functions; else $") +
+                    kLoopFunctionsBuildEnv + ", else \"" + kLoopFunctionsBuildKey + "\" in that file, else " +
+                    ArgosExportOptions{}.loop_functions_build);
   c->callback([&action, r] { action = [r] { return run_export(*r); }; });
 }
 

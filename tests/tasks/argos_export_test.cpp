@@ -178,6 +178,7 @@ TEST(ArgosExport, EveryPaperTaskNamesItsLoopFunction) {
     EXPECT_EQ(e.loop_function->label, label);
     EXPECT_EQ(parse_xml(e.xml).root->child("loop_functions")->attr("label"), label);
     EXPECT_TRUE(any_contains(e.notes, "placement: CoreLoopFunctions"));
+    EXPECT_TRUE(any_contains(e.notes, "up to 1000 tries per robot"));  // CoreLoopFunctions::MoveRobots
   }
   EXPECT_TRUE(any_contains(exported(task("aac")).notes, "(0, -1.5, 0.4), I = 3"));
   EXPECT_TRUE(any_contains(exported(task("cfa")).notes, "assigns instead of accumulating"));
