@@ -30,14 +30,7 @@ struct Vec3 {
 };
 
 Vec3 vec3(const std::string& csv, const std::string& where) {
-  std::vector<double> v;
-  size_t start = 0;
-  while (start <= csv.size()) {
-    size_t end = csv.find(',', start);
-    if (end == std::string::npos) end = csv.size();
-    v.push_back(std::stod(csv.substr(start, end - start)));
-    start = end + 1;
-  }
+  std::vector<double> v = testing::attribute_numbers(csv);
   EXPECT_EQ(v.size(), 3u) << where << ": \"" << csv << "\"";
   v.resize(3, 0.0);
   return {v[0], v[1], v[2]};

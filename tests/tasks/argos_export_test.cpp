@@ -40,17 +40,7 @@ ArgosExport exported(const TaskDefinition& t, uint32_t seed = 7) {
   return *e;
 }
 
-std::vector<double> numbers(const std::string& csv) {
-  std::vector<double> out;
-  size_t start = 0;
-  while (start <= csv.size()) {
-    size_t end = csv.find(',', start);
-    if (end == std::string::npos) end = csv.size();
-    out.push_back(std::stod(csv.substr(start, end - start)));
-    start = end + 1;
-  }
-  return out;
-}
+using testing::attribute_numbers;
 
 bool any_contains(const std::vector<std::string>& texts, const std::string& needle) {
   for (const auto& t : texts)
@@ -84,13 +74,13 @@ TEST(ArgosExport, TwelveWallsWithTheirInnerFacesOnTheApothem) {
     if (box->attr("id").rfind("wall_", 0) != 0) continue;
     const int k = std::stoi(box->attr("id").substr(5)) - 1;
     ++walls;
-    const auto size = numbers(box->attr("size"));
+    const auto size = attribute_numbers(box->attr("size"));
     EXPECT_DOUBLE_EQ(size[0], 0.01);
     EXPECT_NEAR(size[1], 0.6654, 1e-4);  // the outer side, so the corners close
     EXPECT_DOUBLE_EQ(size[2], 0.08);
     EXPECT_EQ(box->attr("movable"), "false");
-    const auto p = numbers(box->child("body")->attr("position"));
-    const auto yaw = numbers(box->child("body")->attr("orientation"));
+    const auto p = attribute_numbers(box->child("body")->attr("position"));
+    const auto yaw = attribute_numbers(box->child("body")->attr("orientation"));
     EXPECT_NEAR(std::hypot(p[0], p[1]) - 0.005, a, 1e-9) << box->attr("id");
     const double r = a + 0.005, angle = k * std::numbers::pi / 6;  // outward normal u(30°·k)
     EXPECT_NEAR(p[0], r * std::cos(angle), 1e-9);
@@ -109,10 +99,10 @@ TEST(ArgosExport, SwarmControllerAndFsm) {
   for (int i = 0; i < 20; ++i) {
     EXPECT_EQ(epucks[i]->attr("id"), "epuck" + std::to_string(i + 1));  // C24: AutoMoDe parses the id from character 5
     EXPECT_EQ(epucks[i]->child("controller")->attr("config"), "automode");
-    const auto p = numbers(epucks[i]->child("body")->attr("position"));
+    const auto p = attribute_numbers(epucks[i]->child("body")->attr("position"));
     EXPECT_DOUBLE_EQ(p[0], expected[i].x);
     EXPECT_DOUBLE_EQ(p[1], expected[i].y);
-    EXPECT_NEAR(numbers(epucks[i]->child("body")->attr("orientation"))[0], expected[i].theta * 180 / std::numbers::pi, 1e-8);
+    EXPECT_NEAR(attribute_numbers(epucks[i]->child("body")->attr("orientation"))[0], expected[i].theta * 180 / std::numbers::pi, 1e-8);
   }
   const XmlElement* controller = doc.root->child("controllers")->child("automode_controller");
   ASSERT_NE(controller, nullptr);
@@ -135,7 +125,7 @@ TEST(ArgosExport, ScaLightLoopFunctionAndShelter) {
   const XmlDocument doc = parse_xml(e.xml);
   const auto lights = doc.root->child("arena")->all("light");
   ASSERT_EQ(lights.size(), 1u);
-  EXPECT_EQ(numbers(lights[0]->attr("position")), (std::vector<double>{0, 1.25, 0.75}));  // tasks.md §4.1
+  EXPECT_EQ(attribute_numbers(lights[0]->attr("position")), (std::vector<double>{0, 1.25, 0.75}));  // tasks.md §4.1
   EXPECT_EQ(std::stod(lights[0]->attr("intensity")), 2.0);
   const XmlElement* loop = doc.root->child("loop_functions");
   EXPECT_EQ(loop->attr("label"), "chocolate_sca_loop_functions");
@@ -213,9 +203,9 @@ TEST(ArgosExport, ObstaclesBecomeBoxesWhenNoLoopFunctionAddsThem) {
   for (const XmlElement* b : doc.root->child("arena")->all("box"))
     if (b->attr("id") == "obstacle_1") box = b;
   ASSERT_NE(box, nullptr);
-  EXPECT_EQ(numbers(box->attr("size")), (std::vector<double>{0.4, 0.05, 0.1}));
-  EXPECT_EQ(numbers(box->child("body")->attr("position")), (std::vector<double>{0.2, -0.3, 0}));
-  EXPECT_DOUBLE_EQ(numbers(box->child("body")->attr("orientation"))[0], 45);
+  EXPECT_EQ(attribute_numbers(box->attr("size")), (std::vector<double>{0.4, 0.05, 0.1}));
+  EXPECT_EQ(attribute_numbers(box->child("body")->attr("position")), (std::vector<double>{0.2, -0.3, 0}));
+  EXPECT_DOUBLE_EQ(attribute_numbers(box->child("body")->attr("orientation"))[0], 45);
 }
 
 TEST(ArgosExport, BadOptionsAreErrors) {

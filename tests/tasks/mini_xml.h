@@ -136,4 +136,17 @@ inline XmlDocument parse_xml(const std::string& text) {
   return doc;
 }
 
+/// the numbers of a comma-separated attribute value such as position="0,1.25,0.75"
+inline std::vector<double> attribute_numbers(const std::string& csv) {
+  std::vector<double> out;
+  size_t start = 0;
+  while (start <= csv.size()) {
+    size_t end = csv.find(',', start);
+    if (end == std::string::npos) end = csv.size();
+    out.push_back(std::stod(csv.substr(start, end - start)));
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace automode::testing
