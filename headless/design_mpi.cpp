@@ -79,7 +79,6 @@ void print_line(const std::string& line) {
   else std::fprintf(stderr, "%s\n", line.c_str());
 }
 
-double percent(double part, double whole) { return whole > 0 ? 100 * part / whole : 0; }
 
 }  // namespace
 
@@ -123,8 +122,8 @@ int run_design_mpi(const DesignArgs& args) {
         if (auto closed = files->waits().add(b)) report(*closed);
       });
       code = run_design_job(job, 0, args.quiet, evaluator.get());
-      if (auto closed = files->waits().finish()) report(*closed);
-      files->write();
+      if (auto closed = files->waits().finish()) report(*closed);  // report() writes the files
+      else files->write();
       const auto costs = evaluator->measure_messages(200);
       files->write_messages(costs);
       const auto stats = evaluator->stop_workers();

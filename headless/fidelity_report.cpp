@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/protocol/study_analysis.h"
 #include "core/util/csv.h"
-#include "core/util/number_format.h"
 #include "headless/evaluation_report.h"
 #include "simulation/simulation_options.h"
 
@@ -14,8 +14,6 @@ namespace automode::cli {
 
 namespace {
 
-// R and pandas read "NA" as missing
-std::string csv_number(double v) { return std::isfinite(v) ? format_shortest(v) : std::string("NA"); }
 nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 // `format` applied to v (one %-conversion), or "n/a" when v is not finite
@@ -69,9 +67,9 @@ std::string fidelity_pairs_csv(const FidelityRun& run) {
   for (size_t i = 0; i < run.analysis.pairs.size(); ++i) {
     const FidelityPair& p = run.analysis.pairs[i];
     out << csv_field(p.task) << "," << csv_field(task_of(run, i).source) << "," << csv_field(p.id) << ","
-        << csv_field(p.fsm) << "," << p.seeds << "," << csv_number(p.here_median) << ","
-        << csv_number(p.reference_median) << "," << csv_number(p.relative_difference) << ","
-        << csv_number(p.p_value) << "," << (p.within ? "TRUE" : "FALSE") << "\n";
+        << csv_field(p.fsm) << "," << p.seeds << "," << format_table_number(p.here_median) << ","
+        << format_table_number(p.reference_median) << "," << format_table_number(p.relative_difference) << ","
+        << format_table_number(p.p_value) << "," << (p.within ? "TRUE" : "FALSE") << "\n";
   }
   return out.str();
 }
@@ -82,8 +80,8 @@ std::string fidelity_tasks_csv(const FidelityRun& run) {
   for (size_t t = 0; t < run.analysis.tasks.size(); ++t) {
     const FidelityTask& task = run.analysis.tasks[t];
     out << csv_field(task.task) << "," << csv_field(run.reference->tasks[t].source) << "," << task.pairs << ","
-        << csv_number(task.spearman) << "," << csv_number(task.share_higher) << "," << csv_number(task.share_lower)
-        << "," << csv_number(task.share_within) << "," << csv_number(run.analysis.tolerance) << "\n";
+        << format_table_number(task.spearman) << "," << format_table_number(task.share_higher) << "," << format_table_number(task.share_lower)
+        << "," << format_table_number(task.share_within) << "," << format_table_number(run.analysis.tolerance) << "\n";
   }
   return out.str();
 }
@@ -94,7 +92,7 @@ std::string fidelity_runs_csv(const FidelityRun& run) {
   for (size_t i = 0; i < run.analysis.pairs.size(); ++i)
     for (size_t k = 0; k < run.here[i].size(); ++k)
       out << csv_field(run.analysis.pairs[i].task) << "," << csv_field(run.analysis.pairs[i].id) << "," << k + 1
-          << "," << csv_number(run.here[i][k]) << "\n";
+          << "," << format_table_number(run.here[i][k]) << "\n";
   return out.str();
 }
 

@@ -40,9 +40,9 @@ std::string fixed(double v) {
   return s;
 }
 
-double percent(double part, double whole) { return whole > 0 ? 100 * part / whole : 0; }
-
 }  // namespace
+
+double percent(double part, double whole) { return whole > 0 ? 100 * part / whole : 0; }
 
 BatchWaits::BatchWaits(int ranks, int slots, int session) : ranks_(ranks), slots_(slots), session_(session) {
   totals_.session = session;

@@ -75,4 +75,7 @@ class BatchWaits {
 /// `csv` is empty or holds only the header; nullopt when its header is not `header`.
 std::optional<int> next_session(std::string_view csv, std::string_view header);
 
+/// 100 · part / whole, 0 when whole is 0: the shares of the waits summaries
+double percent(double part, double whole);
+
 }  // namespace automode::cli

@@ -36,7 +36,6 @@ class MpiRunEvaluator : public RunEvaluator {
   using RunEvaluator::run;
   std::vector<RunOutcome> run(std::span<const RunRequest> batch, const RunDone& on_done) override;
 
-  int slots() const { return ranks_; }
   /// `round_trips` ping-pongs with worker 1 and with the last worker (none without workers)
   std::vector<MpiMessageCost> measure_messages(int round_trips);
   /// tells the workers to stop and collects (idle seconds, busy seconds) per worker

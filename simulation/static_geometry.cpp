@@ -1,8 +1,9 @@
 #include "simulation/static_geometry.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "tasks/objectives/region_grid.h"
 
 namespace automode {
 
@@ -70,29 +71,12 @@ StaticGeometry::StaticGeometry(const TaskDefinition& task) : task_(&task), arena
     w.wall_side = k;
     boxes_.push_back(w);
   }
-  // a box around each patch, a little larger than the shape so that rounding never excludes a point
+  // a box around each patch, a little larger than the shape so that rounding never excludes a
+  // point (region_bounds clips to the arena's square, outside which the floor is the base anyway)
+  constexpr double margin = 1e-9;
   for (auto it = task.patches.rbegin(); it != task.patches.rend(); ++it) {
-    PatchBounds b{&*it, {-kInf, -kInf}, {kInf, kInf}};
-    const double margin = 1e-9;
-    if (const auto* c = std::get_if<Circle>(&it->shape)) {
-      const Vec2 r{c->radius + margin, c->radius + margin};
-      b.lo = c->center - r;
-      b.hi = c->center + r;
-    } else if (const auto* box = std::get_if<OrientedBox>(&it->shape)) {
-      const double cy = std::fabs(std::cos(box->yaw)), sy = std::fabs(std::sin(box->yaw));
-      const Vec2 r{(cy * box->size.x + sy * box->size.y) / 2 + margin, (sy * box->size.x + cy * box->size.y) / 2 + margin};
-      b.lo = box->center - r;
-      b.hi = box->center + r;
-    } else if (const auto* poly = std::get_if<Polygon>(&it->shape); poly && !poly->vertices.empty()) {
-      b.lo = b.hi = poly->vertices.front();
-      for (const Vec2& v : poly->vertices) {
-        b.lo = {std::min(b.lo.x, v.x), std::min(b.lo.y, v.y)};
-        b.hi = {std::max(b.hi.x, v.x), std::max(b.hi.y, v.y)};
-      }
-      b.lo -= Vec2{margin, margin};
-      b.hi += Vec2{margin, margin};
-    }  // half-planes: unbounded
-    patches_top_down_.push_back(b);
+    const Bounds r = region_bounds(it->shape, arena_);
+    patches_top_down_.push_back({&*it, {r.min_x - margin, r.min_y - margin}, {r.max_x + margin, r.max_y + margin}});
   }
   for (const Obstacle& o : task.obstacles) {
     StaticBox b;

@@ -72,4 +72,10 @@ bool render_svg(const QString& path, QSize size, const PaintFunction& paint, QSt
   return commit(tmp, path, error);
 }
 
+bool render_svg_and_png(const QString& base, QSize size, const PaintFunction& paint, QString* error,
+                        const QString& title) {
+  return render_svg(base + QStringLiteral(".svg"), size, paint, error, title) &&
+         render_png(base + QStringLiteral(".png"), size, paint, error);
+}
+
 }  // namespace automode::views

@@ -16,5 +16,8 @@ bool render_png(const QString& path, QSize size, const PaintFunction& paint, QSt
 /// SVG of `size` (user units = pixels); `title` goes into the file's <title>.
 bool render_svg(const QString& path, QSize size, const PaintFunction& paint, QString* error = nullptr,
                 const QString& title = {});
+/// `base`.svg and `base`.png of the same painting (the report plots' pair).
+bool render_svg_and_png(const QString& base, QSize size, const PaintFunction& paint, QString* error = nullptr,
+                        const QString& title = {});
 
 }  // namespace automode::views

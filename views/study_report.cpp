@@ -225,9 +225,8 @@ Expected<std::vector<std::string>> write_study_report(const StudyAnalysis& a, co
   std::vector<ReportSvg> svgs;
   // an SVG and a PNG of the same painting; the SVG is kept for the page
   auto plot = [&](const std::string& svg_file, QSize size, const PaintFunction& paint, const QString& title) {
-    const std::string png_file = svg_file.substr(0, svg_file.size() - 4) + ".png";
-    if (!render_svg(path(svg_file), size, paint, &error, title) || !render_png(path(png_file), size, paint, &error))
-      return false;
+    const std::string base = svg_file.substr(0, svg_file.size() - 4), png_file = base + ".png";
+    if (!render_svg_and_png(path(base), size, paint, &error, title)) return false;
     svgs.push_back({svg_file, read_all(path(svg_file))});
     written.insert(written.end(), {svg_file, png_file});
     return true;

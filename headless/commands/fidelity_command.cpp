@@ -58,8 +58,7 @@ void write_outputs(const FidelityRun& run, const FidelityArgs& args) {
     const std::string base = path("scatter-" + file_part(task.name));
     QString error;
     const QString title = QString::fromStdString(task.name + ": median here against " + args.reference_label);
-    if (!views::render_svg(QString::fromStdString(base + ".svg"), views::fidelity_scatter_size(), paint, &error, title) ||
-        !views::render_png(QString::fromStdString(base + ".png"), views::fidelity_scatter_size(), paint, &error))
+    if (!views::render_svg_and_png(QString::fromStdString(base), views::fidelity_scatter_size(), paint, &error, title))
       throw UsageError(error.toStdString());
   }
   // last, so a complete fidelity.json means a complete directory
