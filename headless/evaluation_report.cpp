@@ -22,6 +22,9 @@ double median_of(std::vector<double> v) {
 nlohmann::json physics_settings_json(const SimulationOptions& o) {
   return {{"engine", "box2d-2.4.1"},
           {"steps_per_tick", 1},
+          {"contact_overlap_m", o.contact_overlap_m},
+          {"robot_friction", o.robot_friction},
+          {"static_friction", o.static_friction},
           {"clamp_passes", o.clamp_passes},
           {"velocity_iterations", o.velocity_iterations},
           {"position_iterations", o.position_iterations}};

@@ -26,6 +26,8 @@ void for_each_near_static(const StaticGeometry& g, Vec2 p, double reach, F&& f) 
   for (const StaticBox& b : g.obstacle_boxes())
     if (b.box.distance(p) - kR <= reach) f(b);
 }
+// removes up to `limit` of the tangential speed `along` (signed), Coulomb's bound on a contact
+double friction_cut(double along, double limit) { return std::copysign(std::min(std::abs(along), limit), along); }
 }  // namespace
 
 double closest_on_box(const StaticBox& b, Vec2 p, Vec2* closest) {
@@ -38,8 +40,9 @@ double closest_on_box(const StaticBox& b, Vec2 p, Vec2* closest) {
 }
 
 void clamp_velocities(const StaticGeometry& g, std::span<const Pose> poses, std::span<Vec2> v,
-                      std::span<const ContactPair> pairs, double dt, int passes) {
+                      std::span<const ContactPair> pairs, double dt, int passes, const ContactModel& model) {
   const double reach = 2 * 0.16 * 1.3 * dt;  // fastest noised approach per tick, with margin
+  const double r = model.radius;
   for (int pass = 0; pass < passes; ++pass) {
     bool changed = false;
     for (const ContactPair& c : pairs) {
@@ -48,17 +51,20 @@ void clamp_velocities(const StaticGeometry& g, std::span<const Pose> poses, std:
       const double d = length(delta);
       if (d <= 0) continue;
       const Vec2 n = delta * (1.0 / d);
-      const double gap = d - 2 * kR;
+      const double gap = d - 2 * r;
       const double ai = dot(v[c.i], n), aj = -dot(v[c.j], n);
       const double allowed = std::max(gap, 0.0) / dt;
       const double excess = ai + aj - allowed;
       if (excess <= 0) continue;
-      // split the excess in proportion to each robot's own approach
-      const double wi = std::max(ai, 0.0), wj = std::max(aj, 0.0);
-      const double sum = wi + wj;
-      if (sum <= 0) continue;
-      v[c.i] -= n * (excess * wi / sum);
-      v[c.j] += n * (excess * wj / sum);
+      // equal masses behind equal force-limited drives: the normal excess is shared equally, so a
+      // robot driving into a stopped one pushes it at half its speed, as in ARGoS
+      v[c.i] -= n * (excess / 2);
+      v[c.j] += n * (excess / 2);
+      // friction bounded by the normal impulse: the pair slides less, or sticks
+      const Vec2 t{-n.y, n.x};
+      const double cut = friction_cut(dot(v[c.i] - v[c.j], t), model.robot_friction * excess);
+      v[c.i] -= t * (cut / 2);
+      v[c.j] += t * (cut / 2);
       changed = true;
     }
     for (size_t i = 0; i < poses.size(); ++i) {
@@ -69,9 +75,12 @@ void clamp_velocities(const StaticGeometry& g, std::span<const Pose> poses, std:
         if (dist <= 0) return;
         const Vec2 n = (q - p) * (1.0 / dist);
         const double approach = dot(v[i], n);
-        const double allowed = std::max(dist - kR, 0.0) / dt;
+        const double allowed = std::max(dist - r, 0.0) / dt;
         if (approach > allowed) {
-          v[i] -= n * (approach - allowed);
+          const double excess = approach - allowed;
+          v[i] -= n * excess;
+          const Vec2 t{-n.y, n.x};
+          v[i] -= t * friction_cut(dot(v[i], t), model.static_friction * excess);
           changed = true;
         }
       });
@@ -81,16 +90,16 @@ void clamp_velocities(const StaticGeometry& g, std::span<const Pose> poses, std:
 }
 
 double predicted_overlap(const StaticGeometry& g, std::span<const Pose> poses, std::span<const Vec2> v,
-                         std::span<const ContactPair> pairs, double dt) {
+                         std::span<const ContactPair> pairs, double dt, double r) {
   double worst = 0;
   for (const ContactPair& c : pairs) {
     const Vec2 pi = position(poses[c.i]) + v[c.i] * dt, pj = position(poses[c.j]) + v[c.j] * dt;
-    worst = std::max(worst, 2 * kR - length(pj - pi));
+    worst = std::max(worst, 2 * r - length(pj - pi));
   }
   const double reach = 0.16 * 1.3 * dt;
   for (size_t i = 0; i < poses.size(); ++i) {
     const Vec2 p = position(poses[i]) + v[i] * dt;
-    for_each_near_static(g, p, reach, [&](const StaticBox& b) { worst = std::max(worst, kR - b.box.distance(p)); });
+    for_each_near_static(g, p, reach, [&](const StaticBox& b) { worst = std::max(worst, r - b.box.distance(p)); });
   }
   return worst;
 }

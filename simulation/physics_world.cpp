@@ -11,8 +11,8 @@ constexpr double k = PhysicsWorld::kScale;
 b2Vec2 to_b2(Vec2 v) { return b2Vec2(static_cast<float>(v.x * k), static_cast<float>(v.y * k)); }
 }  // namespace
 
-PhysicsWorld::PhysicsWorld(const StaticGeometry& geometry, std::span<const Pose> poses, int velocity_iterations,
-                           int position_iterations)
+PhysicsWorld::PhysicsWorld(const StaticGeometry& geometry, std::span<const Pose> poses, double contact_radius,
+                           int velocity_iterations, int position_iterations)
     : world_(std::make_unique<b2World>(b2Vec2(0, 0))),
       velocity_iterations_(velocity_iterations),
       position_iterations_(position_iterations) {
@@ -30,8 +30,8 @@ PhysicsWorld::PhysicsWorld(const StaticGeometry& geometry, std::span<const Pose>
     fd.restitution = 0;
     statics->CreateFixture(&fd);
   }
-  const double r = epuck::kRadius * k;
-  const double area = std::numbers::pi * r * r;
+  const double r = contact_radius * k;
+  const double area = std::numbers::pi * r * r;  // the mass stays the e-puck's
   for (const Pose& p : poses) {
     b2BodyDef bd;
     bd.type = b2_dynamicBody;

@@ -19,8 +19,9 @@ class PhysicsWorld {
  public:
   static constexpr double kScale = 10.0;  ///< Box2D units per metre
 
-  PhysicsWorld(const StaticGeometry& geometry, std::span<const Pose> poses, int velocity_iterations,
-               int position_iterations);
+  /// Robots are circles of `contact_radius` (the body's radius less half the contact overlap).
+  PhysicsWorld(const StaticGeometry& geometry, std::span<const Pose> poses, double contact_radius,
+               int velocity_iterations, int position_iterations);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;

@@ -153,7 +153,8 @@ Simulation::Simulation(const World& world, const Design& design, uint64_t seed, 
   heading_.resize(n_);
   for (int i = 0; i < n_; ++i) heading_[i] = unit(poses_[i].theta);
   omega_.assign(n_, 0);
-  physics_ = std::make_unique<PhysicsWorld>(world.geometry, poses_, options.velocity_iterations,
+  contact_ = {epuck::kRadius - options.contact_overlap_m / 2, options.robot_friction, options.static_friction};
+  physics_ = std::make_unique<PhysicsWorld>(world.geometry, poses_, contact_.radius, options.velocity_iterations,
                                             options.position_iterations);
   measure_ = world.task.objective.definition->start(n_, total_ticks_);
   penetration_.reset(total_ticks_);
@@ -224,8 +225,8 @@ void Simulation::act_and_move() {
     velocity_[i] = heading_[i] * v;
   }
   const StaticGeometry& g = world_.geometry;
-  clamp_velocities(g, poses_, velocity_, contact_pairs_, dt_, options_.clamp_passes);
-  if (predicted_overlap(g, poses_, velocity_, contact_pairs_, dt_) > options_.box2d_overlap_threshold) {
+  clamp_velocities(g, poses_, velocity_, contact_pairs_, dt_, options_.clamp_passes, contact_);
+  if (predicted_overlap(g, poses_, velocity_, contact_pairs_, dt_, contact_.radius) > options_.box2d_overlap_threshold) {
     physics_->step_box2d(poses_, velocity_, omega_, dt_);
   } else {
     // no contact to resolve: Box2D would only integrate, x += v·dt, θ += ω·dt
@@ -329,7 +330,8 @@ void Simulation::sense_proximity(int i) {
   const std::array<double, 8>& ray_s = ray_s_;
   std::array<double, 8> d;
   d.fill(epuck::kProxRayLength + 1);
-  // neighbours: in the robot frame each ray k runs along u_k from 0.036 to 0.086 m
+  // neighbours: in the robot frame each ray k runs along u_k from 0.036 to 0.086 m. A ray that
+  // starts inside a body does not see it (ARGoS's Chipmunk queries; docs/decisions.md)
   constexpr double r2 = kR * kR;
   for (int j : close_[i]) {
     const Vec2 m = position(poses_[j]) - c;
@@ -341,7 +343,8 @@ void Simulation::sense_proximity(int i) {
       const double half = std::sqrt(r2 - perp * perp);
       const double exit = along + half - epuck::kProxRingRadius;
       if (exit < 0) continue;
-      const double entry = std::max(0.0, along - half - epuck::kProxRingRadius);  // 0: origin inside
+      const double entry = along - half - epuck::kProxRingRadius;
+      if (entry < 0) continue;  // origin inside the neighbour: no hit, as Chipmunk's segment query
       d[k] = std::min(d[k], entry);
     }
   }
@@ -360,7 +363,8 @@ void Simulation::sense_proximity(int i) {
         const Vec2 n = arena.normal(sides[q]);
         const double dn = dot(dir, n);
         if (dn <= 0) continue;
-        const double t = std::max(0.0, (arena.apothem() - dot(origin, n)) / dn);
+        const double t = (arena.apothem() - dot(origin, n)) / dn;
+        if (t < 0) continue;  // origin inside the wall: no hit
         d[k] = std::min(d[k], t);
       }
     }
@@ -370,7 +374,9 @@ void Simulation::sense_proximity(int i) {
     if (box.box.distance(c) >= epuck::kProxReach) continue;
     for (int k = 0; k < 8; ++k) {
       const Vec2 dir = rotate({ray_c[k], ray_s[k]}, ct, st);
-      const double t = ray_hits_box(box, c + dir * epuck::kProxRingRadius, dir, epuck::kProxRayLength);
+      const Vec2 origin = c + dir * epuck::kProxRingRadius;
+      if (box.box.distance(origin) <= 0) continue;  // origin inside the obstacle: no hit
+      const double t = ray_hits_box(box, origin, dir, epuck::kProxRayLength);
       if (t >= 0) d[k] = std::min(d[k], t);
     }
   }

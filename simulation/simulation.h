@@ -118,6 +118,7 @@ class Simulation {
   std::vector<Vec2> heading_;  ///< u(θ) of every robot at its current pose
   std::vector<Vec2> velocity_;
   std::vector<double> omega_;
+  ContactModel contact_;
   std::unique_ptr<PhysicsWorld> physics_;
   std::unique_ptr<ObjectiveMeasure> measure_;
   PenetrationMonitor penetration_;

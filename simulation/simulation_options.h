@@ -38,6 +38,12 @@ struct SimulationOptions {
   double rab_bearing_noise_rad = 0;
   double sensor_noise = 0.05;            ///< U(−ν, ν) on proximity, light, ground (0 = noise-free, for tests)
   double wheel_noise_sd = 0.05;          ///< multiplicative wheel noise (0 = noise-free, for tests)
+  // contacts as ARGoS's dynamics2d (Chipmunk 6) makes them (docs/decisions.md, "Contacts as ARGoS
+  // makes them"): it creates a contact only once two shapes overlap and never corrects an overlap
+  // below its 0.1 m collision slop, and multiplies the two shapes' friction coefficients
+  double contact_overlap_m = 0.0012;  ///< robot–robot overlap at which contacts hold (robot–static: half)
+  double robot_friction = 0.49;       ///< e-puck 0.7 × e-puck 0.7
+  double static_friction = 0.07;      ///< e-puck 0.7 × a static box's 0.1
   // physics: one Box2D step per tick after our speculative contact clamp (docs/performance.md)
   int clamp_passes = 8;
   int velocity_iterations = 4;

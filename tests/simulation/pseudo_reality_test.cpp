@@ -53,7 +53,8 @@ double deg(double d) { return d * std::numbers::pi / 180; }
 // ---------------------------------------------------------------------------------------------
 // The design model is untouched
 
-// State hashes recorded before the perturbations existed (commit 213a544): the default
+// State hashes of the design model (recorded with engine 0.3.0, whose contacts changed every run;
+// 0.1.0–0.2.0 had the hashes of commit 213a544, before the perturbations existed): the default
 // perturbation, and one that spells out the design model's own values, change nothing.
 TEST(PseudoReality, DefaultPerturbationLeavesRunsBitIdentical) {
   struct Golden {
@@ -63,10 +64,10 @@ TEST(PseudoReality, DefaultPerturbationLeavesRunsBitIdentical) {
     uint64_t hash;
   };
   const Golden golden[] = {
-      {"sca", 4, 1, 0xa60eb1cdb6a103f4ULL},         {"lcn", 2, 7, 0xb67698b8ac5e85fdULL},
-      {"cfa", 4, 7, 0x487976ad0c672151ULL},         {"spc", 2, 1, 0x670fac713763cea9ULL},
-      {"aac", 4, 1, 0xba4b07625dffd753ULL},         {"aac", 2, 7, 0x4913504de69d703aULL},
-      {"aggregation", 4, 7, 0x4ec3b7ba7ee33192ULL}, {"foraging", 2, 1, 0x6bb3a47ca91af0e3ULL},
+      {"sca", 4, 1, 0xf4f245a5a01309f9ULL},         {"lcn", 2, 7, 0x447cffe32138fbfaULL},
+      {"cfa", 4, 7, 0xe66f8245afb95241ULL},         {"spc", 2, 1, 0x522d53bb338ba9b5ULL},
+      {"aac", 4, 1, 0x841e00dcff067c17ULL},         {"aac", 2, 7, 0x9ceccb563ee93212ULL},
+      {"aggregation", 4, 7, 0x2fcbbc5189812db6ULL}, {"foraging", 2, 1, 0x1dd540556f52eae4ULL},
   };
   const Design f4 = fsm(kF4Fsm), fig2 = fsm(kFig2Fsm);
   for (const Golden& g : golden) {

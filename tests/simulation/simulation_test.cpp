@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <utility>
 
 #include "simulation/epuck_geometry.h"
 #include "core/fsm/fsm_reader.h"
@@ -128,13 +130,48 @@ TEST(Simulation, ProximityReadsTheArgosCurveAtKnownDistances) {
   }
 }
 
-// robot-model.md §5.2: a ray whose origin lies inside a touching neighbour reads 1 (d = 0)
-TEST(Simulation, TouchingNeighbourSaturatesTheSensor) {
+// A ray that starts inside a body does not see it, as ARGoS's Chipmunk segment queries (a departure
+// from robot-model.md §5.2's d = 0; docs/decisions.md): the ring is at 0.036 m, so a neighbour
+// 0.5 mm away hides from the ray pointing at it, and one 1.5 mm away saturates it
+TEST(Simulation, RayStartingInsideATouchingNeighbourDoesNotSeeIt) {
   const World world(make_task(2, 10, 0.66));
   const Design d = constant({0, 0});
-  auto s = start(world, d, noise_free({{0, 0, 0}, {0, 0.0705, 0}}));
-  s->step();
-  EXPECT_DOUBLE_EQ(s->readings(0).proximity[2], 1.0);
+  auto touching = start(world, d, noise_free({{0, 0, 0}, {0, 0.0705, 0}}));
+  touching->step();
+  EXPECT_DOUBLE_EQ(touching->readings(0).proximity[2], 0.0);
+  auto near = start(world, d, noise_free({{0, 0, 0}, {0, 0.0715, 0}}));
+  near->step();
+  EXPECT_DOUBLE_EQ(near->readings(0).proximity[2], 1.0);
+}
+
+TEST(Simulation, RayStartingInsideAWallDoesNotSeeIt) {
+  const World world(make_task(1, 10, 0.66));
+  const Design d = constant({0, 0});
+  const double a = world.geometry.arena().apothem();
+  const Vec2 n = world.geometry.arena().normal(3);  // the side straight ahead of a robot facing +y
+  const double facing = std::atan2(n.y, n.x) - std::numbers::pi / 2;  // sensor 2 (90°) towards the wall
+  for (const auto& [clearance, reading] : {std::pair{0.0005, 0.0}, std::pair{0.0015, 1.0}}) {
+    const Vec2 p = n * (a - epuck::kRadius - clearance);
+    auto s = start(world, d, noise_free({{p.x, p.y, facing}}));
+    s->step();
+    EXPECT_DOUBLE_EQ(s->readings(0).proximity[2], reading) << "clearance " << clearance;
+  }
+}
+
+// ARGoS's e-pucks push each other: equal force-limited drives, so a robot driving into a stopped
+// one moves it at half its speed (docs/decisions.md, "Contacts as ARGoS makes them")
+TEST(Simulation, RobotDrivingIntoAStoppedOnePushesItAtHalfSpeed) {
+  const World world(make_task(2, 10, 0.66));
+  const Design d = Design::from_function([](int robot, const ReferenceModel12&, RandomStream&) {
+    return robot == 0 ? WheelCommand{0.12, 0.12} : WheelCommand{0, 0};
+  });
+  auto s = start(world, d, noise_free({{-0.2, 0, 0}, {-0.2 + 0.0705, 0, 0}}));
+  for (int t = 0; t < 5; ++t) s->step();
+  const double x0 = s->poses()[1].x;
+  for (int t = 0; t < 20; ++t) s->step();
+  EXPECT_NEAR((s->poses()[1].x - x0) / 2.0, 0.06, 0.003);  // m/s over 20 ticks
+  EXPECT_LT(s->poses()[1].x - s->poses()[0].x, 0.07);     // still in contact
+  EXPECT_NEAR(s->poses()[1].y, 0, 1e-9);
 }
 
 TEST(Simulation, GroundSensorsReadPatchesAheadOfTheCentre) {

@@ -115,7 +115,9 @@ void expect_tracker_matches(const V& a, const V& b, double alpha) {
     const PairVerdict expected = two_candidate_test(first, second, alpha, &p_expected);
     ASSERT_EQ(tracker.verdict(alpha, &p_got), expected) << "after " << t + 1;
     ASSERT_EQ(std::isnan(p_got), std::isnan(p_expected)) << "after " << t + 1;
-    if (!std::isnan(p_expected)) ASSERT_EQ(std::bit_cast<uint64_t>(p_got), std::bit_cast<uint64_t>(p_expected));
+    if (!std::isnan(p_expected)) {
+      ASSERT_EQ(std::bit_cast<uint64_t>(p_got), std::bit_cast<uint64_t>(p_expected));
+    }
   }
 }
 
