@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "core/util/text_file.h"
 #include "headless/cli_error.h"
 
 namespace automode::cli {
@@ -30,11 +31,9 @@ void write_file_atomically(const std::string& path, std::string_view content) {
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(path + ": cannot open: " + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  auto text = read_text_file(path);
+  if (!text) throw UsageError(text.error().message);
+  return std::move(*text);
 }
 
 }  // namespace automode::cli

@@ -8,7 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
+#include "core/util/text_file.h"
 
 namespace automode {
 
@@ -122,12 +124,9 @@ const PseudoRealityProfile& default_pseudo_reality() {
 }
 
 Expected<PseudoRealityProfile> parse_pseudo_reality_profile(const std::string& json_text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return Error{source + ": not valid JSON: " + e.what()};
-  }
+  auto document = parse_json_document(json_text, source);
+  if (!document) return document.error();
+  const nlohmann::json& j = *document;
   try {
     return read_profile(j);
   } catch (const FieldError& e) {
@@ -156,11 +155,10 @@ std::string pseudo_reality_profile_json(const PseudoRealityProfile& p) {
 
 Expected<PseudoRealityProfile> load_pseudo_reality_profile(const std::string& name_or_path) {
   if (name_or_path == "default") return default_pseudo_reality();
-  std::ifstream in(name_or_path, std::ios::binary);
-  if (!in) return Error{name_or_path + ": cannot read the pseudo-reality profile (expected \"default\" or a file)"};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_pseudo_reality_profile(text.str(), name_or_path);
+  auto text = read_text_file(name_or_path,
+                             name_or_path + ": cannot read the pseudo-reality profile (expected \"default\" or a file)");
+  if (!text) return text.error();
+  return parse_pseudo_reality_profile(*text, name_or_path);
 }
 
 Expected<SimulationOptions> pseudo_reality_options(const PseudoRealityProfile& p, const TaskDefinition& task) {

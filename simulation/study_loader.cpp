@@ -8,6 +8,7 @@
 
 #include "core/protocol/design_file.h"
 #include "core/protocol/study_record.h"
+#include "core/util/text_file.h"
 #include "simulation/design.h"
 #include "tasks/task_catalog.h"
 #include "tasks/task_file.h"
@@ -17,10 +18,11 @@ namespace automode {
 
 namespace {
 
+// ok is false for a file that cannot be read whole, a directory included (issue 14 F3)
 std::string read_text(const std::string& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  return ok ? std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()) : std::string();
+  auto text = read_text_file(path);
+  ok = text.ok();
+  return ok ? std::move(*text) : std::string();
 }
 
 std::string absolute(const std::string& path) {

@@ -18,6 +18,7 @@
 #include "core/protocol/design_file.h"
 #include "core/protocol/run_schedule.h"
 #include "core/protocol/study_record.h"
+#include "core/util/text_file.h"
 #include "simulation/design.h"
 #include "simulation/evaluation.h"
 #include "simulation/pseudo_reality.h"
@@ -40,10 +41,11 @@ std::string now_utc() {
   return buf;
 }
 
+// ok is false for a file that cannot be read whole, a directory included (issue 14 F3)
 std::string read_text(const std::string& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  return ok ? std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()) : std::string();
+  auto text = read_text_file(path);
+  ok = text.ok();
+  return ok ? std::move(*text) : std::string();
 }
 
 // DIR/log.jsonl: one JSON object per phase event, flushed at once

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/util/number_format.h"
+#include "core/util/text_file.h"
 #include "tasks/embedded_task_files.h"
 #include "tasks/objectives/objective_factory.h"
 #include "tasks/objectives/region_grid.h"
@@ -69,11 +70,8 @@ Expected<std::string> find_task_text(const std::string& name_or_file) {
   const std::string key = lower(name_or_file);
   for (const BuiltinTask& b : builtins())
     if (b.id == key) return std::string(b.text);
-  std::ifstream in(name_or_file, std::ios::binary);
-  if (!in) return Error{"unknown task \"" + name_or_file + "\": neither a built-in id nor a readable task file"};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_text_file(name_or_file,
+                        "unknown task \"" + name_or_file + "\": neither a built-in id nor a readable task file");
 }
 
 std::vector<std::string> builtin_task_ids() {

@@ -5,8 +5,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
-#include "core/util/text_position.h"
+#include "core/util/text_file.h"
 #include "tasks/objectives/objective_factory.h"
 #include "tasks/region_json.h"
 #include "tasks/task_validator.h"
@@ -154,18 +155,9 @@ TaskDefinition read_task(const nlohmann::json& j) {
 }  // namespace
 
 Expected<TaskDefinition> parse_task_json(std::string_view text, const std::string& source_name) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the 1-based offset of the offending character
-    auto [line, column] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    const size_t at = what.find(": ", what.find("column"));
-    const std::string detail = at == std::string::npos ? what : what.substr(at + 2);
-    return Error{source_name + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
-                 ": malformed JSON: " + detail};
-  }
+  auto document = parse_json_document(text, source_name);
+  if (!document) return document.error();
+  const nlohmann::json& j = *document;
   TaskDefinition task;
   try {
     task = read_task(j);
@@ -187,11 +179,9 @@ Expected<TaskDefinition> parse_task_json(std::string_view text, const std::strin
 }
 
 Expected<TaskDefinition> load_task_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open the task file"};
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_task_json(buffer.str(), path);
+  auto text = read_text_file(path, path + ": cannot open the task file");
+  if (!text) return text.error();
+  return parse_task_json(*text, path);
 }
 
 }  // namespace automode

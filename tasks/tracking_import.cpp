@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/util/text_file.h"
 #include "tasks/trajectory_log.h"
 
 namespace automode {
@@ -13,11 +14,7 @@ namespace automode {
 namespace {
 
 Expected<std::string> slurp(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot read the " + what};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_text_file(path, path + ": cannot read the " + what);
 }
 
 bool same_id(const std::string& a, const std::string& b) {

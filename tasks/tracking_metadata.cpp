@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
 #include "tasks/region_json.h"
 
@@ -52,12 +53,9 @@ TrackingMetadata read_metadata(const nlohmann::json& j) {
 }  // namespace
 
 Expected<TrackingMetadata> parse_tracking_metadata(const std::string& json_text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    return Error{source + ": not valid JSON: " + e.what()};
-  }
+  auto document = parse_json_document(json_text, source);
+  if (!document) return document.error();
+  const nlohmann::json& j = *document;
   try {
     return read_metadata(j);
   } catch (const JsonFieldError& e) {

@@ -9,7 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include "core/util/text_position.h"
+#include "core/util/json_document.h"
+#include "core/util/text_file.h"
 
 namespace automode {
 
@@ -386,16 +387,9 @@ std::string method_slug(const std::string& name) {
 }
 
 Expected<Study> parse_study(const std::string& json_text, const std::string& source, const std::string& base_dir) {
-  json j;
-  try {
-    j = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    auto [line, column] = line_column(json_text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    const size_t at = what.find(": ", what.find("column"));
-    return Error{source + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
-                 ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at + 2))};
-  }
+  auto document = parse_json_document(json_text, source);
+  if (!document) return document.error();
+  const json& j = *document;
   Study study;
   study.source = source;
   study.base_dir = base_dir.empty() ? std::filesystem::path(source).parent_path().string() : base_dir;
@@ -410,11 +404,9 @@ Expected<Study> parse_study(const std::string& json_text, const std::string& sou
 }
 
 Expected<Study> load_study_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot open the study file"};
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_study(buffer.str(), path);
+  auto text = read_text_file(path, path + ": cannot open the study file");
+  if (!text) return text.error();
+  return parse_study(*text, path);
 }
 
 }  // namespace automode

@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -23,6 +24,7 @@
 #include "core/statistics/friedman_replicates.h"
 #include "core/statistics/ranks.h"
 #include "core/util/number_format.h"
+#include "core/util/text_file.h"
 
 namespace automode {
 
@@ -237,20 +239,18 @@ Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const 
 }
 
 Expected<std::vector<StudyRun>> read_study_runs(const std::string& path, std::vector<std::string>* warnings) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot read the file"};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_study_runs(s.str(), path, warnings);
+  auto text = read_text_file(path, path + ": cannot read the file");
+  if (!text) return text.error();
+  return parse_study_runs(*text, path, warnings);
 }
 
 Expected<StudyInfo> read_study_info(const std::string& path) {
   StudyInfo info;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return info;
-  std::ostringstream s;
-  s << in.rdbuf();
-  const nlohmann::json top = nlohmann::json::parse(s.str(), nullptr, false);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return info;
+  auto content = read_text_file(path);
+  if (!content) return content.error();
+  const nlohmann::json top = nlohmann::json::parse(*content, nullptr, false);
   if (top.is_discarded() || !top.is_object()) return Error{path + ": not a JSON object"};
   info.found = true;
   // the runner's snapshot (core/protocol/study_snapshot.h) holds the study file under "study"

@@ -500,7 +500,12 @@ TEST(PseudoRealityProfile, ErrorsNameTheField) {
   }
   auto broken = parse_pseudo_reality_profile("{\"format\": ", "broken.json");
   ASSERT_FALSE(broken.ok());
-  EXPECT_NE(broken.error().message.find("broken.json: not valid JSON"), std::string::npos);
+  EXPECT_NE(broken.error().message.find("broken.json: line 1, column 12: malformed JSON"), std::string::npos)
+      << broken.error().message;
+  auto huge = parse_pseudo_reality_profile("{\"format\": 1e999}", "huge.json");  // issue 14 F2
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message.find("huge.json: line 1, column 12: number out of range"), std::string::npos)
+      << huge.error().message;
   auto missing = load_pseudo_reality_profile("/nonexistent/profile.json");
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("/nonexistent/profile.json"), std::string::npos);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -182,6 +183,13 @@ TEST(TaskFile, MalformedJsonGivesLineAndColumn) {
   const std::string e = error_of(sca_with("\"defined_by\": \"E1\",", "\"defined_by\": \"E1\""));
   EXPECT_EQ(e.rfind("bad.json: line 4, column 14: malformed JSON", 0), 0u) << e;
   EXPECT_EQ(error_of("{\n  \"id\": tru\n}").rfind("bad.json: line 2, column", 0), 0u);
+}
+
+// issue 14 F2: 1e999 was an uncaught JSON exception (SIGABRT)
+TEST(TaskFile, NumberBeyondADoubleIsAMessageNotACrash) {
+  const std::string e = error_of(sca_with("\"duration_s\": 120", "\"duration_s\": 1e999"));
+  EXPECT_EQ(e.rfind("bad.json: line ", 0), 0u) << e;
+  EXPECT_NE(e.find("number out of range: 1e999"), std::string::npos) << e;
   EXPECT_NE(error_of("").find("line 1, column 1"), std::string::npos);
   EXPECT_EQ(error_of("[1, 2]"), "bad.json: expected an object, got array");
 }
@@ -206,6 +214,11 @@ TEST(TaskFile, LoadsFromDiskAndReportsMissingFile) {
   Expected<TaskDefinition> missing = load_task_file("/nonexistent/task.json");
   ASSERT_FALSE(missing.ok());
   EXPECT_EQ(missing.error().message, "/nonexistent/task.json: cannot open the task file");
+  // issue 14 F3: a directory was an uncaught read exception
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  auto directory = load_task_file(dir);
+  ASSERT_FALSE(directory.ok());
+  EXPECT_EQ(directory.error().message, dir + ": is a directory, not a file");
 }
 
 }  // namespace

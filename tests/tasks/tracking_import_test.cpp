@@ -262,7 +262,8 @@ TEST(TrackingMetadata, ErrorsNameTheField) {
       {R"({"format": "automode-studio-tracking/1", "method": "M", "design": "D", "run_index": 1, "date": "2025-01-15"})",
        "field task"},
       {R"({"format": "automode-studio-tracking/1", "task": "AAC", "method": "M", "design": "D", "run_index": 1, )",
-       "m.json: not valid JSON"},
+       "m.json: line 1, column 103: malformed JSON"},
+      {R"({"format": "automode-studio-tracking/1", "run_index": 1e999})", "m.json: line 1, column 55: number out of range"},
   };
   for (const Case& c : cases) {
     auto m = parse_tracking_metadata(c.json, "m.json");

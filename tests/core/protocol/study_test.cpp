@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "study_fixtures.h"
 
 namespace automode {
@@ -178,12 +180,21 @@ TEST(Study, MalformedJsonNamesLineAndColumn) {
   auto s = parse_study("{\n  \"format\": \"automode-studio-study/1\",\n  \"name\": \n}", "bad.json");
   ASSERT_FALSE(s);
   EXPECT_EQ(s.error().message.rfind("bad.json: line 4, column 1: malformed JSON", 0), 0u) << s.error().message;
+  // issue 14 F2: 1e999 was an uncaught JSON exception (SIGABRT)
+  auto huge = parse_study("{\n  \"format\": \"automode-studio-study/1\",\n  \"runs\": 1e999\n}", "huge.json");
+  ASSERT_FALSE(huge);
+  EXPECT_EQ(huge.error().message, "huge.json: line 3, column 11: number out of range: 1e999 (expected a number a double can hold)");
 }
 
 TEST(Study, MissingFileIsNamed) {
   auto s = load_study_file("/nonexistent/study.json");
   ASSERT_FALSE(s);
   EXPECT_EQ(s.error().message, "/nonexistent/study.json: cannot open the study file");
+  // issue 14 F3: a directory was an uncaught read exception
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  auto directory = load_study_file(dir);
+  ASSERT_FALSE(directory);
+  EXPECT_EQ(directory.error().message, dir + ": is a directory, not a file");
 }
 
 TEST(Study, SlugsAndKeys) {

@@ -1,0 +1,37 @@
+#include "core/util/json_document.h"
+
+#include "core/util/text_position.h"
+
+namespace automode {
+
+namespace {
+std::string at(const std::string& source, std::string_view text, size_t byte) {
+  const auto [line, column] = line_column(text, byte);
+  return source + ": line " + std::to_string(line) + ", column " + std::to_string(column) + ": ";
+}
+}  // namespace
+
+Expected<nlohmann::json> parse_json_document(std::string_view text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the 1-based offset of the offending character
+    const std::string what = e.what();
+    const size_t colon = what.find(": ", what.find("column"));
+    return Error{at(source, text, e.byte > 0 ? e.byte - 1 : 0) + "malformed JSON: " +
+                 (colon == std::string::npos ? what : what.substr(colon + 2))};
+  } catch (const nlohmann::json::out_of_range& e) {
+    // 406 "number overflow parsing '1e999'": the token is named, its place is not
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string token = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const size_t where = token.empty() ? std::string_view::npos : text.find(token);
+    return Error{(where == std::string_view::npos ? source + ": " : at(source, text, where)) +
+                 "number out of range: " + (token.size() > 40 ? token.substr(0, 40) + "…" : token) +
+                 " (expected a number a double can hold)"};
+  } catch (const nlohmann::json::exception& e) {
+    return Error{source + ": malformed JSON: " + e.what()};
+  }
+}
+
+}  // namespace automode
