@@ -18,13 +18,6 @@ namespace automode {
 
 namespace {
 
-// ok is false for a file that cannot be read whole, a directory included (issue 14 F3)
-std::string read_text(const std::string& path, bool& ok) {
-  auto text = read_text_file(path);
-  ok = text.ok();
-  return ok ? std::move(*text) : std::string();
-}
-
 std::string absolute(const std::string& path) {
   std::error_code ec;
   auto p = std::filesystem::absolute(path.empty() ? "." : path, ec);
@@ -131,21 +124,25 @@ class Loader {
     for (const StudyReuse& r : st.reuse) {
       const std::string designs_path = r.path + "/designs.csv";
       const std::string snapshot_path = r.path + "/study.json";
-      bool ok = false;
-      const std::string designs_text = read_text(designs_path, ok);
-      if (!ok) {
+      const auto designs_text = read_text_file(designs_path);
+      if (!designs_text) {
         error(r.place + ".from", designs_path + ": missing: the study in " + r.from +
                                      " has not finished its design phase (run it first, or fix \"from\")");
         continue;
       }
-      auto rows = parse_designs_csv(designs_text, designs_path);
+      auto rows = parse_designs_csv(*designs_text, designs_path);
       if (!rows) {
         error(r.place + ".from", rows.error().message);
         continue;
       }
-      auto other = parse_snapshot(read_text(snapshot_path, ok), snapshot_path);
-      if (!ok || !other) {
-        error(r.place + ".from", ok ? other.error().message : snapshot_path + ": missing: not a study output directory");
+      const auto snapshot_text = read_text_file(snapshot_path);
+      if (!snapshot_text) {
+        error(r.place + ".from", snapshot_path + ": missing: not a study output directory");
+        continue;
+      }
+      auto other = parse_snapshot(*snapshot_text, snapshot_path);
+      if (!other) {
+        error(r.place + ".from", other.error().message);
         continue;
       }
       for (const std::string& name : r.methods) {
@@ -215,13 +212,12 @@ std::string StudyLoad::first_error() const {
 StudyLoad load_study(const std::string& path, StudyCheckPurpose purpose) {
   StudyLoad out;
   out.source = path;
-  bool ok = false;
-  const std::string text = read_text(path, ok);
-  if (!ok) {
+  const auto text = read_text_file(path);
+  if (!text) {
     out.issues.push_back({true, "", "cannot open the study file"});
     return out;
   }
-  auto study = parse_study(text, path);
+  auto study = parse_study(*text, path);
   if (!study) {
     // parse errors already carry the source
     const std::string& m = study.error().message;
@@ -232,7 +228,7 @@ StudyLoad load_study(const std::string& path, StudyCheckPurpose purpose) {
   loaded.study = std::move(*study);
   loaded.snapshot.source = absolute(path);
   loaded.snapshot.base_dir = absolute(loaded.study.base_dir);
-  loaded.snapshot.study_text = text;
+  loaded.snapshot.study_text = *text;
   loaded.snapshot.version = AUTOMODE_VERSION;
   for (StudyIssue& i : check_study(loaded.study, purpose)) out.issues.push_back(std::move(i));
   Loader loader(loaded, out.issues);
@@ -249,10 +245,9 @@ StudyLoad load_study(const std::string& path, StudyCheckPurpose purpose) {
 
 Expected<LoadedStudy> load_study_snapshot(const std::string& dir) {
   const std::string path = dir + "/study.json";
-  bool ok = false;
-  const std::string text = read_text(path, ok);
-  if (!ok) return Error{path + ": cannot read: is " + dir + " a study output directory (automode study run FILE --out DIR)?"};
-  auto snapshot = parse_snapshot(text, path);
+  const auto text = read_text_file(path);
+  if (!text) return Error{path + ": cannot read: is " + dir + " a study output directory (automode study run FILE --out DIR)?"};
+  auto snapshot = parse_snapshot(*text, path);
   if (!snapshot) return snapshot.error();
   auto study = parse_study(snapshot->study_text, path, snapshot->base_dir);
   if (!study) return study.error();

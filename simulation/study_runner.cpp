@@ -41,13 +41,6 @@ std::string now_utc() {
   return buf;
 }
 
-// ok is false for a file that cannot be read whole, a directory included (issue 14 F3)
-std::string read_text(const std::string& path, bool& ok) {
-  auto text = read_text_file(path);
-  ok = text.ok();
-  return ok ? std::move(*text) : std::string();
-}
-
 // DIR/log.jsonl: one JSON object per phase event, flushed at once
 class StudyLog {
  public:
@@ -81,21 +74,20 @@ Expected<bool> prepare_dir(const LoadedStudy& s, const std::string& dir, const s
   fresh = !fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec));
   if (!fresh) {
     if (!fs::is_directory(dir, ec)) return Error{dir + ": exists and is not a directory; choose another --out" + std::string(kUnchanged)};
-    bool ok = false;
-    const std::string text = read_text(dir + "/study.json", ok);
-    if (!ok)
+    const auto text = read_text_file(dir + "/study.json");
+    if (!text)
       return Error{dir + ": exists, is not empty and holds no study.json: not a study output directory; choose another --out" +
                    std::string(kUnchanged)};
-    auto stored = parse_snapshot(text, dir + "/study.json");
+    auto stored = parse_snapshot(*text, dir + "/study.json");
     if (!stored) return Error{stored.error().message + std::string(kUnchanged)};
     const std::string difference = snapshot_difference(*stored, s.snapshot);
     if (!difference.empty())
       return Error{dir + " holds a different study (\"" + stored_name(*stored) + "\", started from " + stored->source + "): " + difference +
                    "; choose another --out, or continue it with --resume " + dir + std::string(kUnchanged)};
-    const std::string sheet = read_text(dir + "/schedule.csv", ok);
-    if (ok && sheet != schedule_csv(schedule))
+    const auto sheet = read_text_file(dir + "/schedule.csv");
+    if (sheet && *sheet != schedule_csv(schedule))
       return Error{dir + "/schedule.csv: differs from the study's schedule (was it edited?)" + std::string(kUnchanged)};
-    if (!ok) return write_atomically(dir + "/schedule.csv", schedule_csv(schedule));
+    if (!sheet) return write_atomically(dir + "/schedule.csv", schedule_csv(schedule));
     return true;
   }
   if (!fs::create_directories(dir, ec) && !fs::is_directory(dir, ec)) return Error{dir + ": cannot create: " + ec.message()};

@@ -13,10 +13,6 @@ namespace automode {
 
 namespace {
 
-Expected<std::string> slurp(const std::string& path, const char* what) {
-  return read_text_file(path, path + ": cannot read the " + what);
-}
-
 bool same_id(const std::string& a, const std::string& b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
            return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
@@ -59,11 +55,11 @@ Expected<TrackedRun> import_tracking_text(const std::string& csv_text, const std
 
 Expected<TrackedRun> import_tracking_log(const std::string& csv_path, const std::string& metadata_path,
                                          const TaskDefinition& task) {
-  auto csv = slurp(csv_path, "tracking log");
+  auto csv = read_text_file(csv_path, csv_path + ": cannot read the tracking log");
   if (!csv) return csv.error();
   std::string metadata;
   if (!metadata_path.empty()) {
-    auto text = slurp(metadata_path, "tracking metadata");
+    auto text = read_text_file(metadata_path, metadata_path + ": cannot read the tracking metadata");
     if (!text) return text.error();
     metadata = std::move(*text);
     if (metadata.empty()) return Error{metadata_path + ": empty file: expected the tracking metadata JSON"};
