@@ -20,6 +20,7 @@
 #include "app/design_budget.h"
 #include "app/design_runner.h"
 #include "app/duration_format.h"
+#include "core/util/json_document.h"
 #include "simulation/evaluation.h"
 #include "views/convergence_plot.h"
 
@@ -35,7 +36,7 @@ QString file_safe(QString s) {
 }  // namespace
 
 bool task_json_maximises(const std::string& task_json) {
-  const auto j = nlohmann::json::parse(task_json, nullptr, false);
+  const auto j = parse_json_or_discarded(task_json);
   if (!j.is_object() || !j.contains("objective") || !j["objective"].is_object()) return true;
   const auto& d = j["objective"].contains("direction") ? j["objective"]["direction"] : nlohmann::json();
   return !(d.is_string() && d.get<std::string>() == "min");

@@ -6,6 +6,8 @@
 
 #include "app/cancellable_evaluator.h"
 #include "core/design/evostick.h"
+#include "core/util/json_document.h"
+#include "core/util/text_file.h"
 #include "simulation/evaluation.h"
 #include "simulation/run_evaluator_threads.h"
 #include "tasks/task_file.h"
@@ -17,9 +19,9 @@ constexpr auto kProgressInterval = std::chrono::milliseconds(50);  // ≤ 20 sig
 }  // namespace
 
 Expected<std::pair<std::string, double>> read_design_result(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot read"};
-  const auto j = nlohmann::json::parse(in, nullptr, false);
+  const auto text = read_text_file(path);
+  if (!text) return text.error();
+  const auto j = parse_json_or_discarded(*text);
   if (j.is_discarded() || !j.is_object() || !j.contains("best") || !j["best"].is_object())
     return Error{path + ": not a design result: expected an object with \"best\""};
   const auto& best = j["best"];
@@ -39,9 +41,9 @@ Expected<std::pair<std::string, double>> read_design_result(const std::string& p
 }
 
 Expected<DesignBudgetUse> read_design_budget_use(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot read"};
-  const auto j = nlohmann::json::parse(in, nullptr, false);
+  const auto text = read_text_file(path);
+  if (!text) return text.error();
+  const auto j = parse_json_or_discarded(*text);
   if (j.is_discarded() || !j.is_object() || !j.contains("simulations_used") || !j["simulations_used"].is_number_integer() ||
       !j.contains("budget") || !j["budget"].is_number_integer())
     return Error{path + ": not a design result: expected \"simulations_used\" and \"budget\""};

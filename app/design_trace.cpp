@@ -6,6 +6,7 @@
 
 #include "core/design/evostick.h"
 #include "core/util/csv.h"
+#include "core/util/json_document.h"
 
 namespace automode::studio {
 
@@ -95,7 +96,7 @@ void DesignTrace::readLog() {
 }
 
 void DesignTrace::logLine(const std::string& line) {
-  const auto j = nlohmann::json::parse(line, nullptr, false);
+  const auto j = parse_json_or_discarded(line);
   if (!j.is_object() || !j.contains("event") || !j["event"].is_string()) return;
   const std::string event = j["event"].get<std::string>();
   try {

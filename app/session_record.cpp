@@ -13,6 +13,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/util/json_document.h"
 #include "tasks/task_catalog.h"
 
 namespace automode::studio {
@@ -154,7 +155,7 @@ Expected<ParsedRecord> parse_record(const std::string& path) {
     if (last_without_newline) nl = content.size();
     const std::string text = content.substr(pos, nl - pos);
     ++line_no;
-    json j = json::parse(text, nullptr, false);
+    json j = parse_json_or_discarded(text);
     if (j.is_discarded()) {
       // a crash in the middle of the last write leaves a line without its '\n': ignore it
       if (last_without_newline && line_no > 1) {

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/json_document.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "tasks/argos_export.h"

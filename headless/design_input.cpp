@@ -3,10 +3,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/fsm/fsm_reader.h"
 #include "core/design/run_request.h"
+#include "core/fsm/fsm_reader.h"
 #include "core/fsm/fsm_writer.h"
 #include "core/protocol/design_file.h"
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
@@ -90,7 +91,7 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
     return d;
   }
   if (!in.design_file.empty()) {
-    const nlohmann::json j = nlohmann::json::parse(read_file(in.design_file), nullptr, false);
+    const nlohmann::json j = parse_json_or_discarded(read_file(in.design_file));
     if (j.is_discarded() || !j.is_object() || !j.contains("best") || !j["best"].is_object())
       throw UsageError(in.design_file + ": expected a design.json with a \"best\" object");
     const auto& best = j["best"];
@@ -145,7 +146,7 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
 std::optional<TaskDefinition> task_of_design_file(const std::string& design_file) {
   // session records and .fsm files carry no task file: the task is given with --task
   if (design_file.empty() || design_file.ends_with(".jsonl") || design_file.ends_with(".fsm")) return std::nullopt;
-  const nlohmann::json j = nlohmann::json::parse(read_file(design_file), nullptr, false);
+  const nlohmann::json j = parse_json_or_discarded(read_file(design_file));
   if (j.is_discarded() || !j.is_object() || !j.contains("task_file"))
     throw UsageError(design_file + ": expected a design.json with its task_file");
   auto task = parse_task_json(j["task_file"].dump(), design_file + ": task_file");

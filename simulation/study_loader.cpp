@@ -8,6 +8,7 @@
 
 #include "core/protocol/design_file.h"
 #include "core/protocol/study_record.h"
+#include "core/util/json_document.h"
 #include "core/util/text_file.h"
 #include "simulation/design.h"
 #include "tasks/task_catalog.h"
@@ -164,7 +165,7 @@ class Loader {
           auto ours = s_.snapshot.task_texts.find(t.key);
           if (ours != s_.snapshot.task_texts.end() &&
               (theirs == other->task_texts.end() ||
-               nlohmann::json::parse(theirs->second, nullptr, false) != nlohmann::json::parse(ours->second, nullptr, false))) {
+               parse_json_or_discarded(theirs->second) != parse_json_or_discarded(ours->second))) {
             error(r.place, "the task " + t.key + " of " + r.from + " differs from this study's: its designs cannot be reused");
             continue;
           }

@@ -18,6 +18,8 @@
 #include "core/protocol/design_file.h"
 #include "core/protocol/run_schedule.h"
 #include "core/protocol/study_record.h"
+#include "core/util/file_write.h"
+#include "core/util/json_document.h"
 #include "core/util/text_file.h"
 #include "simulation/design.h"
 #include "simulation/evaluation.h"
@@ -64,7 +66,7 @@ class StudyLog {
 const char* kUnchanged = " (nothing was changed)";
 
 std::string stored_name(const StudySnapshot& s) {
-  const json j = json::parse(s.study_text, nullptr, false);
+  const json j = parse_json_or_discarded(s.study_text);
   return j.is_object() && j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>() : "?";
 }
 
@@ -87,13 +89,13 @@ Expected<bool> prepare_dir(const LoadedStudy& s, const std::string& dir, const s
     const auto sheet = read_text_file(dir + "/schedule.csv");
     if (sheet && *sheet != schedule_csv(schedule))
       return Error{dir + "/schedule.csv: differs from the study's schedule (was it edited?)" + std::string(kUnchanged)};
-    if (!sheet) return write_atomically(dir + "/schedule.csv", schedule_csv(schedule));
+    if (!sheet) return write_file_atomically(dir + "/schedule.csv", schedule_csv(schedule));
     return true;
   }
-  if (!fs::create_directories(dir, ec) && !fs::is_directory(dir, ec)) return Error{dir + ": cannot create: " + ec.message()};
-  auto w = write_atomically(dir + "/study.json", snapshot_json(s.snapshot));
+  if (auto made = ensure_directory(dir); !made) return made;
+  auto w = write_file_atomically(dir + "/study.json", snapshot_json(s.snapshot));
   if (!w) return w;
-  return write_atomically(dir + "/schedule.csv", schedule_csv(schedule));
+  return write_file_atomically(dir + "/schedule.csv", schedule_csv(schedule));
 }
 
 // the settings a study gives the design of `m` on `t`
@@ -120,7 +122,7 @@ std::string settings_difference(const DesignSettings& a, const DesignSettings& b
   if (a.min_survival != b.min_survival || a.post_selection != b.post_selection || a.elitist != b.elitist ||
       a.uniform_mutation != b.uniform_mutation)
     return "other method settings";
-  if (json::parse(a.task_text, nullptr, false) != json::parse(b.task_text, nullptr, false)) return "another task";
+  if (parse_json_or_discarded(a.task_text) != parse_json_or_discarded(b.task_text)) return "another task";
   return "";
 }
 
@@ -200,8 +202,7 @@ class Runner {
     std::vector<DesignSeeds> ledgers;
     for (const StudyMethod& m : st.methods) summary_.designs_total += m.automatic() && !m.reused ? static_cast<int>(s_.tasks.size()) : 0;
     int done = 0;
-    std::error_code ec;
-    fs::create_directories(dir_ + "/designs", ec);
+    if (auto made = ensure_directory(dir_ + "/designs"); !made) return made.error();
     for (const LoadedTask& t : s_.tasks) {
       for (const StudyMethod& m : st.methods) {
         if (!m.automatic() || m.reused) continue;
@@ -259,7 +260,7 @@ class Runner {
         if (it == rows.end()) return Error{s_.study.source + ": no design of " + m.name + " on " + t.key};
         ordered.push_back(it->second);
       }
-    auto w = write_atomically(dir_ + "/designs.csv", designs_csv(ordered));
+    auto w = write_file_atomically(dir_ + "/designs.csv", designs_csv(ordered));
     if (!w) return w.error();
     // check 6 on the seeds the designs actually used
     for (const StudyIssue& issue : check_seed_disjointness(build_schedule(st), ledgers))

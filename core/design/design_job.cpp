@@ -17,7 +17,10 @@
 #include "core/design/instance_list.h"
 #include "core/design/run_ledger.h"
 #include "core/design/vanilla.h"
+#include "core/util/file_write.h"
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
+#include "core/util/text_file.h"
 
 namespace automode {
 
@@ -30,7 +33,7 @@ nlohmann::json settings_json(const DesignSettings& s) {
   return {{"format", kSettingsFormat},
           {"method", s.method},
           {"task", s.task_name},
-          {"task_file", nlohmann::json::parse(s.task_text, nullptr, false)},
+          {"task_file", parse_json_or_discarded(s.task_text)},
           {"budget", s.budget},
           {"seed", s.seed},
           {"version", s.version},
@@ -134,19 +137,6 @@ Expected<bool> ensure_task(const DesignSettings& s) {
 
 }  // namespace
 
-Expected<bool> write_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return Error{path + ": cannot write: " + std::strerror(errno)};
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size() && std::fflush(f) == 0;
-  std::fclose(f);
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return Error{path + ": write failed"};
-  }
-  return true;
-}
-
 Expected<bool> check_design_settings(const DesignSettings& s, int max_states, int max_edges) {
   if (s.method == "vanilla") {
     VanillaSettings v;
@@ -186,16 +176,16 @@ Expected<DesignJob> DesignJob::create(const std::string& dir, const DesignSettin
   if (std::filesystem::exists(dir, ec))
     return Error{dir + ": already exists; resume it with --resume " + dir + " or choose another --out"};
   if (!std::filesystem::create_directories(dir, ec)) return Error{dir + ": cannot create: " + ec.message()};
-  auto w = write_atomically(dir + "/settings.json", settings_json(settings).dump(2) + "\n");
+  auto w = write_file_atomically(dir + "/settings.json", settings_json(settings).dump(2) + "\n");
   if (!w) return w.error();
   return DesignJob(dir, settings);
 }
 
 Expected<DesignJob> DesignJob::resume(const std::string& dir) {
   const std::string path = dir + "/settings.json";
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot read: is " + dir + " a design directory?"};
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  const auto text = read_text_file(path, path + ": cannot read: is " + dir + " a design directory?");
+  if (!text) return text.error();
+  const nlohmann::json j = parse_json_or_discarded(*text);
   if (j.is_discarded() || !j.is_object() || j.value("format", "") != kSettingsFormat)
     return Error{path + ": corrupted settings: expected a JSON object of format " + std::string(kSettingsFormat)};
   DesignSettings s;
@@ -277,7 +267,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
   simulated_ms_ = (*ledger)->simulated_ms();
 
   // the task's direction turns the mean cost back into a mean score
-  const nlohmann::json task = nlohmann::json::parse(s.task_text, nullptr, false);
+  const nlohmann::json task = parse_json_or_discarded(s.task_text);
   const bool maximise = task.is_object() && task.contains("objective") && task["objective"].value("direction", "max") == "max";
   nlohmann::json best;
   if (result.best.rfind(kWeightsPrefix, 0) == 0) {
@@ -298,7 +288,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
   out["stop_reason"] = result.stop_reason;
   out["best"] = best;
   out["direction"] = maximise ? "max" : "min";
-  auto w = write_atomically(dir_ + "/design.json", out.dump(2) + "\n");
+  auto w = write_file_atomically(dir_ + "/design.json", out.dump(2) + "\n");
   if (!w) return w.error();
   return result;
 }

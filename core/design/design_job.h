@@ -72,7 +72,4 @@ class DesignJob {
   double run_seconds_ = 0;
 };
 
-/// Writes `content` to `path` through a temporary and a rename.
-Expected<bool> write_atomically(const std::string& path, const std::string& content);
-
 }  // namespace automode

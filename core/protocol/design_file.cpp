@@ -10,6 +10,7 @@
 #include "core/design/run_request.h"
 #include "core/fsm/fsm_reader.h"
 #include "core/fsm/fsm_writer.h"
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
 
 namespace automode {
@@ -45,7 +46,7 @@ Expected<DesignFile> read_session(const std::string& content, const std::string&
     ++line_no;
     const std::string where = path + ":" + std::to_string(line_no);
     if (line.empty()) continue;
-    const json j = json::parse(line, nullptr, false);
+    const json j = parse_json_or_discarded(line);
     if (j.is_discarded() || !j.is_object() || !j.contains("type") || !j["type"].is_string())
       return Error{where + ": not a session record line (expected a JSON object with a \"type\")"};
     const std::string type = j["type"].get<std::string>();
@@ -97,7 +98,7 @@ Expected<DesignFile> parse_design_file(const std::string& content, const std::st
   if (std::filesystem::path(path).extension() == ".jsonl") return read_session(content, path);
   size_t first = content.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && content[first] == '{') {
-    const json j = json::parse(content, nullptr, false);
+    const json j = parse_json_or_discarded(content);
     if (j.is_discarded() || !j.is_object()) return Error{path + ": malformed JSON: expected an .fsm file or a design.json"};
     const std::string format = j.value("format", "");
     DesignFile f;

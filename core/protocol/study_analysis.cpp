@@ -23,6 +23,7 @@
 #include "core/statistics/friedman.h"
 #include "core/statistics/friedman_replicates.h"
 #include "core/statistics/ranks.h"
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
 #include "core/util/text_file.h"
 
@@ -250,7 +251,7 @@ Expected<StudyInfo> read_study_info(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) return info;
   auto content = read_text_file(path);
   if (!content) return content.error();
-  const nlohmann::json top = nlohmann::json::parse(*content, nullptr, false);
+  const nlohmann::json top = parse_json_or_discarded(*content);
   if (top.is_discarded() || !top.is_object()) return Error{path + ": not a JSON object"};
   info.found = true;
   // the runner's snapshot (core/protocol/study_snapshot.h) holds the study file under "study"

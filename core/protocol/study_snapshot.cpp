@@ -1,6 +1,7 @@
 #include "core/protocol/study_snapshot.h"
 
 #include <nlohmann/json.hpp>
+#include "core/util/json_document.h"
 
 namespace automode {
 
@@ -9,7 +10,7 @@ namespace {
 using json = nlohmann::json;
 
 json parsed(const std::string& text) {
-  json j = json::parse(text, nullptr, false);
+  json j = parse_json_or_discarded(text);
   return j.is_discarded() ? json(text) : j;
 }
 
@@ -61,7 +62,7 @@ std::string snapshot_json(const StudySnapshot& s) {
 }
 
 Expected<StudySnapshot> parse_snapshot(const std::string& text, const std::string& source) {
-  const json j = json::parse(text, nullptr, false);
+  const json j = parse_json_or_discarded(text);
   if (j.is_discarded() || !j.is_object() || j.value("format", "") != kStudySnapshotFormat)
     return Error{source + ": not a study run (expected a JSON object of format " + std::string(kStudySnapshotFormat) + ")"};
   StudySnapshot s;

@@ -1,6 +1,6 @@
 #pragma once
 /// Parsing a whole JSON document that a user wrote: every failure becomes one message naming the
-/// source, the line and the column, never an exception (issue 14, F2).
+/// source, the line and the column, never an exception (issue 14, F1, F2).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -9,8 +9,17 @@
 
 namespace automode {
 
+/// Deeper documents are refused before parsing: nlohmann's parser is iterative, but dump, copy and
+/// == recurse, and a value 100 000 levels deep overflows the stack in them. Our files nest ≤ 6.
+inline constexpr int kMaxJsonDepth = 256;
+
 /// `source: line L, column C: malformed JSON: …` for syntax errors, `…: number out of range: 1e999
-/// (expected a number a double can hold)` for numbers beyond a double.
+/// (expected a number a double can hold)` for numbers beyond a double, `…: nested deeper than 256
+/// levels …` for deep nesting.
 Expected<nlohmann::json> parse_json_document(std::string_view text, const std::string& source);
+
+/// The same for readers that report failures in their own words (a ledger line, a snapshot): a
+/// discarded value (`is_discarded()`) on any failure, deep nesting included.
+nlohmann::json parse_json_or_discarded(std::string_view text);
 
 }  // namespace automode

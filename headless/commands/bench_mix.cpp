@@ -14,6 +14,7 @@
 
 #include "core/design/parameter_space.h"
 #include "core/util/csv.h"
+#include "core/util/json_document.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "headless/commands/bench_resources.h"
@@ -203,12 +204,9 @@ std::vector<LedgerCandidate> read_ledger(const std::string& path) {
 // settings.json beside the ledger: method, task, budget, seed and version of the design
 nlohmann::json design_settings(const std::string& ledger) {
   const auto path = (std::filesystem::path(ledger).parent_path() / "settings.json").string();
-  nlohmann::json s;
-  try {
-    s = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(path + ": " + e.what());
-  }
+  auto document = parse_json_document(read_file(path), path);
+  if (!document) throw UsageError(document.error().message);
+  const nlohmann::json& s = *document;
   nlohmann::json kept = nlohmann::json::object();
   for (const char* key : {"method", "task", "budget", "seed", "version", "options"})
     if (s.contains(key)) kept[key] = s[key];
@@ -274,7 +272,7 @@ int generate_mix(const MixGenerateOptions& o) {
                                       {"rule", "distinct race candidates by the last iteration they ran in, latest "
                                                "first, then by candidate id"}});
   }
-  std::filesystem::create_directories(o.out_dir);
+  make_directory(o.out_dir);
   write_file_atomically((std::filesystem::path(o.out_dir) / kMixFile).string(), csv);
   write_file_atomically((std::filesystem::path(o.out_dir) / kMixProvenance).string(), provenance.dump(2) + "\n");
   std::cout << "wrote " << o.out_dir << "/" << kMixFile << " (" << o.sampled << " sampled, " << o.designed

@@ -8,6 +8,7 @@
 
 #include "core/fsm/automode_export.h"
 #include "core/neural/neat_genome_export.h"
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
 #include "headless/argos_paths.h"
 #include "headless/atomic_file.h"
@@ -49,7 +50,7 @@ std::string resolve_design_file(DesignInput& in) {
   const std::string path = in.design_file;
   if (path.ends_with(".jsonl")) return path;  // a C-Human session record: load_design reads its submitted FSM
   const std::string text = read_file(path);
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  const nlohmann::json j = parse_json_or_discarded(text);
   if (!j.is_discarded() && j.is_object()) {
     if (j.contains("best")) return path;  // design.json: load_design's own format
     in.design_file.clear();

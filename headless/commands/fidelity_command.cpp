@@ -39,9 +39,7 @@ std::string file_part(const std::string& name) {
 
 void write_outputs(const FidelityRun& run, const FidelityArgs& args) {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(args.out_dir, ec);
-  if (!fs::is_directory(args.out_dir, ec)) throw UsageError("--out " + args.out_dir + ": cannot create the directory");
+  make_directory(args.out_dir);
   auto path = [&](const std::string& file) { return (fs::path(args.out_dir) / file).string(); };
   write_file_atomically(path("pairs.csv"), fidelity_pairs_csv(run));
   write_file_atomically(path("tasks.csv"), fidelity_tasks_csv(run));

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/design/parameter_space.h"
+#include "core/protocol/design_file.h"
 #include "core/util/number_format.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
@@ -53,7 +54,7 @@ void register_quality(CLI::App& app, Action& action) {
   c->add_option("-o,--out", a->out, "output directory (reused when it exists)")->required();
   c->callback([&action, a] {
     action = [a] {
-      std::filesystem::create_directories(a->out);
+      make_directory(a->out);
       const TaskDefinition task = load_task(a->task);
       const World world(task);
       const int jobs = a->jobs > 0 ? a->jobs : default_jobs();
@@ -94,14 +95,9 @@ void register_quality(CLI::App& app, Action& action) {
           std::cerr << "quality: " << method << " design " << k << "/" << a->designs << "\n";
           DesignJob job = open_design_job(d);
           if (!job.finished()) run_design_job(job, jobs, true, nullptr);
-          const auto j = nlohmann::json::parse(read_file(dir + "/design.json"));
-          std::string text;
-          if (j["best"].contains("fsm")) {
-            text = j["best"]["fsm"].get<std::string>();
-          } else {
-            text = std::string(kWeightsPrefix);
-            for (const auto& w : j["best"]["weights"]) text += format_shortest(w.get<double>()) + " ";
-          }
+          auto best = load_design_file(dir + "/design.json");  // on a resume, the directory is the user's
+          if (!best) throw UsageError(best.error().message);
+          const std::string text = best->text;
           const auto scores = assess(method, text, k);
           design_means.push_back(mean(scores));
           all.insert(all.end(), scores.begin(), scores.end());

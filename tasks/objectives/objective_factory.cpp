@@ -1,7 +1,10 @@
 #include "tasks/objectives/objective_factory.h"
 
 #include <array>
+#include <cmath>
+#include <numbers>
 
+#include "core/util/json_document.h"
 #include "core/util/number_format.h"
 #include "tasks/objectives/area_perimeter_coverage.h"
 #include "tasks/objectives/count_in_region.h"
@@ -33,6 +36,19 @@ double ranged(const JsonObject& o, std::string_view key, double fallback, double
     o.fail(key, "expected a number in " + std::string(open_lo ? "(" : "[") + format_stream_default(lo) + ", " +
                     format_stream_default(hi) + "], got " + format_stream_default(v));
   return v;
+}
+
+// grid_h, refused before any grid is built when the arena would hold too many points for memory
+// (issue 14, F5: a 100 m arena at 1 mm grew by 60 MB/s)
+double grid_h(const JsonObject& o, double fallback, double arena_side) {
+  constexpr double kMaxGridPoints = 1e7;
+  const double h = ranged(o, "grid_h", fallback, 0.001, 0.1);
+  const double across = arena_side / std::sin(std::numbers::pi / 12);  // the dodecagon's circumscribed diameter
+  const double points = (across / h) * (across / h);
+  if (!(points <= kMaxGridPoints))
+    o.fail("grid_h", format_stream_default(h) + " on an arena of side " + format_stream_default(arena_side) + " m gives " +
+                         format_stream_default(points) + " grid points (expected at most 10000000: a larger grid_h or a smaller arena)");
+  return h;
 }
 
 std::shared_ptr<const ObjectiveDefinition> count_in_region(const JsonObject& o) {
@@ -70,7 +86,7 @@ std::shared_ptr<const ObjectiveDefinition> largest_component_coverage(const Json
   p.arena_side = arena_side;
   p.connect_radius = ranged(o, "connect_radius", p.connect_radius, 0, 10, true);
   p.cover_radius = ranged(o, "cover_radius", p.cover_radius, 0, 10, true);
-  p.grid_h = ranged(o, "grid_h", p.grid_h, 0.001, 0.1);
+  p.grid_h = grid_h(o, p.grid_h, arena_side);
   const std::string clip = o.string("clip", "arena");
   if (clip != "arena") {
     std::optional<double> r;
@@ -99,7 +115,7 @@ std::shared_ptr<const ObjectiveDefinition> mean_distance(const JsonObject& o, do
       p.domain = json_region(*d, o.field_path("domain"));
     }
   }
-  p.grid_h = ranged(o, "grid_h", p.grid_h, 0.001, 0.1);
+  p.grid_h = grid_h(o, p.grid_h, arena_side);
   p.fallback_distance = ranged(o, "fallback_distance", p.fallback_distance, 0, 1e6);
   const std::string q = o.string("quadrature", "grid");
   if (q.rfind("montecarlo", 0) == 0)
@@ -123,7 +139,7 @@ std::shared_ptr<const ObjectiveDefinition> area_perimeter(const JsonObject& o, d
   p.c_p = ranged(o, "c_p", p.c_p, 0, 1e6, true);
   p.fallback_area = ranged(o, "fallback_area", p.fallback_area, 0, 1e6);
   p.fallback_perimeter = ranged(o, "fallback_perimeter", p.fallback_perimeter, 0, 1e6);
-  p.grid_h = ranged(o, "grid_h", p.grid_h, 0.001, 0.1);
+  p.grid_h = grid_h(o, p.grid_h, arena_side);
   p.circle_points = o.integer("circle_points", p.circle_points);
   if (p.circle_points < 1 || p.circle_points > 1000000) o.fail("circle_points", "expected an integer in [1, 1000000]");
   auto def = std::make_shared<AreaPerimeterCoverage>(std::move(p));
@@ -161,7 +177,7 @@ ObjectiveSpec make_objective(const JsonObject& o, double arena_side) {
 }
 
 Expected<ObjectiveSpec> parse_objective_json(std::string_view text, const std::string& source_name, double arena_side) {
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  nlohmann::json j = parse_json_or_discarded(text);
   if (j.is_discarded()) return Error{source_name + ": malformed JSON"};
   try {
     return make_objective(JsonObject(j, ""), arena_side);

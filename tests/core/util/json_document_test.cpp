@@ -40,5 +40,33 @@ TEST(JsonDocument, EmptyAndTruncatedInputsAreMalformed) {
   EXPECT_NE(message("{\"a\": [1, 2").find("malformed JSON"), std::string::npos);
 }
 
+// issue 14 F1: 100 000 levels parsed, then dumped into an error message, overflowed the stack
+TEST(JsonDocument, DeepNestingIsRefusedWithItsPlace) {
+  const int deep = 100000;
+  const std::string arrays = "{\"a\":\n" + std::string(deep, '[') + std::string(deep, ']') + "}";
+  EXPECT_EQ(message(arrays), "f.json: line 2, column " + std::to_string(kMaxJsonDepth) +
+                                 ": nested deeper than 256 levels (expected at most 256 arrays and objects inside each other)");
+  std::string objects;
+  for (int i = 0; i < deep; ++i) objects += "{\"k\":";
+  objects += "1" + std::string(deep, '}');
+  EXPECT_NE(message(objects).find("nested deeper than 256 levels"), std::string::npos);
+  EXPECT_TRUE(parse_json_or_discarded(arrays).is_discarded());
+}
+
+TEST(JsonDocument, NestingUpToTheLimitAndBracketsInStringsAreAccepted) {
+  const std::string at_limit = std::string(kMaxJsonDepth, '[') + std::string(kMaxJsonDepth, ']');
+  EXPECT_TRUE(parse_json_document(at_limit, "f.json").ok());
+  const std::string brackets = "{\"a\": \"" + std::string(1000, '[') + "\\\"{{{\"}";
+  auto d = parse_json_document(brackets, "f.json");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ((*d)["a"].get<std::string>().size(), 1004u);
+}
+
+TEST(JsonDocument, OrDiscardedRefusesWhatTheDocumentParserRefuses) {
+  EXPECT_TRUE(parse_json_or_discarded("{\"a\": 1e999}").is_discarded());
+  EXPECT_TRUE(parse_json_or_discarded("{\"a\": ").is_discarded());
+  EXPECT_EQ(parse_json_or_discarded("{\"a\": [1]}")["a"][0], 1);
+}
+
 }  // namespace
 }  // namespace automode
