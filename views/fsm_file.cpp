@@ -9,6 +9,7 @@
 
 #include "core/fsm/fsm_reader.h"
 #include "core/fsm/fsm_writer.h"
+#include "core/util/json_document.h"
 #include "views/fsm_layout.h"
 
 namespace automode::views {
@@ -51,16 +52,10 @@ bool parse_layout(const nlohmann::json& layout, const QString& name, FsmFileCont
 }
 
 bool parse_json(const QByteArray& bytes, const QString& name, FsmFileContent* content, QString* error) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(bytes.begin(), bytes.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    // drop nlohmann's "[json.exception.parse_error.101] " prefix
-    std::string what = e.what();
-    if (auto cut = what.find("] "); what.starts_with("[json.exception") && cut != std::string::npos)
-      what = what.substr(cut + 2);
-    return fail(error, QString("%1: malformed JSON at byte %2: %3").arg(name).arg(e.byte).arg(QString::fromStdString(what)));
-  }
+  // the one JSON reader: line and column, 1e999 and deep nesting refused (issue 14, F1, F2)
+  auto parsed = parse_json_document(std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())), name.toStdString());
+  if (!parsed) return fail(error, QString::fromStdString(parsed.error().message));
+  const nlohmann::json& doc = *parsed;
   if (!doc.is_object()) return fail(error, QString("%1: expected a JSON object with \"fsm\" and \"layout\"").arg(name));
   if (auto f = doc.find("format"); f != doc.end()) {
     if (!f->is_string() || f->get<std::string>() != kFsmFileFormat)

@@ -101,11 +101,19 @@ class FsmFileTest : public QObject {
     QVERIFY(!content.positions_from_file);
   }
 
-  void malformedJsonNamesTheFileAndTheBytePosition() {
-    // the stray '}' is the 9th byte
+  void malformedJsonNamesTheFileLineAndColumn() {
+    // the stray '}' is the 9th character
     const QString path = write("broken.fsm", "{\"fsm\": }");
     const QString error = loadError(path);
-    QVERIFY2(error.startsWith(path + ": malformed JSON at byte 9"), qPrintable(error));
+    QVERIFY2(error.startsWith(path + ": line 1, column 9: malformed JSON"), qPrintable(error));
+  }
+
+  void deepNestingIsRefusedNotAStackOverflow() {
+    // issue 14 F1: the layout's positions were dumped into the message recursively
+    const QByteArray deep = QByteArray(100000, '[') + QByteArray(100000, ']');
+    const QString path = write("deep.fsm", "{\"fsm\": \"--nstates 1 --s0 0\", \"layout\": " + deep + "}");
+    const QString error = loadError(path);
+    QVERIFY2(error.contains("nested deeper than 256 levels"), qPrintable(error));
   }
 
   void missingFsmIsNamed() {
