@@ -21,6 +21,7 @@
 #include "app/design_runner.h"
 #include "app/duration_format.h"
 #include "core/util/json_document.h"
+#include "core/version.h"
 #include "simulation/evaluation.h"
 #include "views/convergence_plot.h"
 
@@ -236,7 +237,7 @@ bool DesignPanel::start() {
   s.task_text = task_json_.toStdString();
   s.budget = budget_->value();
   s.seed = static_cast<uint64_t>(seed_->value());
-  s.version = AUTOMODE_VERSION;
+  s.version = kAutomodeVersion;
   if (!runner_->start(s, outputDirectory(), jobs_->value())) {
     status_->setText(tr("Cannot start: %1").arg(runner_->lastError()));
     return false;

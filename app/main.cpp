@@ -10,13 +10,14 @@
 #include "app/playback_benchmark.h"
 #include "app/screenshot_tour.h"
 #include "core/fsm/reference_fsms.h"
+#include "core/version.h"
 #include "views/fsm_editor.h"
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("AutoMoDe Studio");
   QApplication::setOrganizationName("AutoMoDe");
-  QApplication::setApplicationVersion(AUTOMODE_VERSION);
+  QApplication::setApplicationVersion(automode::kAutomodeVersion);
 
   QCommandLineParser cli;
   cli.setApplicationDescription("AutoMoDe Studio: design control software for robot swarms.");

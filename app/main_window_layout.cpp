@@ -37,6 +37,7 @@
 #include "app/test_panel.h"
 #include "app/live_link.h"
 #include "core/modules/module_registry.h"
+#include "core/version.h"
 #include "views/fsm_document.h"
 #include "views/fsm_editor.h"
 #include "views/fsm_file.h"
@@ -139,7 +140,7 @@ void MainWindow::showAbout() {
                      tr("<b>AutoMoDe Studio</b> %1<br>Design control software for robot swarms, after "
                         "AutoMoDe-Chocolate (Francesca et al., Swarm Intelligence 2015).<br><br>"
                         "Documentation: %2<br>Settings: %3<br>Autosave: %4")
-                         .arg(QStringLiteral(AUTOMODE_VERSION), docs_dir(), studio_settings().fileName(),
+                         .arg(QString::fromLatin1(kAutomodeVersion), docs_dir(), studio_settings().fileName(),
                               QFileInfo(autosaver_->folder()).path()));
 }
 

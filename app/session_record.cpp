@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/util/json_document.h"
+#include "core/version.h"
 #include "tasks/task_catalog.h"
 
 namespace automode::studio {
@@ -242,7 +243,7 @@ Expected<SessionRecord> SessionRecord::create(const std::string& path, const std
   r.designer_ = designer;
   const ordered start{{"type", "start"},        {"format", kSessionFormat}, {"task", task_id},
                    {"task_file", task},      {"designer", designer},     {"budget_s", budget_s},
-                   {"version", AUTOMODE_VERSION}, {"started", iso8601_utc_now()}};
+                   {"version", kAutomodeVersion}, {"started", iso8601_utc_now()}};
   auto w = r.write_line(start.dump());
   if (!w) {
     ::unlink(path.c_str());

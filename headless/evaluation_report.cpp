@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/util/number_format.h"
+#include "core/version.h"
 #include "headless/cli_error.h"
 #include "headless/progress_bar.h"
 #include "simulation/simulation_options.h"
@@ -62,7 +63,7 @@ std::string format_evaluation(const TaskDefinition& task, const std::string& des
   if (format == "json") {
     const SimulationOptions options;
     nlohmann::json j;
-    j["version"] = AUTOMODE_VERSION;
+    j["version"] = kAutomodeVersion;
     j["task"] = task.id;
     j["direction"] = direction;
     j["design"] = design_text;

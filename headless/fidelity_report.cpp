@@ -7,6 +7,7 @@
 
 #include "core/protocol/study_analysis.h"
 #include "core/util/csv.h"
+#include "core/version.h"
 #include "headless/evaluation_report.h"
 #include "simulation/simulation_options.h"
 
@@ -99,7 +100,7 @@ std::string fidelity_runs_csv(const FidelityRun& run) {
 std::string fidelity_json(const FidelityRun& run) {
   const FidelityAnalysis& a = run.analysis;
   nlohmann::json j;
-  j["version"] = AUTOMODE_VERSION;
+  j["version"] = kAutomodeVersion;
   j["reference"] = {{"file", run.input->reference}, {"fsm_list", run.input->fsm_list},
                     {"task_files", run.input->task_files}, {"only_tasks", run.input->only_tasks}};
   j["seeds"] = {{"first", 1}, {"count", "per pair, as many as the reference has"}};

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "core/version.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
 #include "headless/design_input.h"
@@ -11,7 +12,7 @@ using namespace automode::cli;
 int main(int argc, char** argv) {
   CLI::App app{"automode — AutoMoDe Studio's engine: evaluate, record, score and benchmark robot-swarm designs"};
   app.require_subcommand(0, 1);
-  app.set_version_flag("--version", std::string("automode ") + AUTOMODE_VERSION);
+  app.set_version_flag("--version", std::string("automode ") + automode::kAutomodeVersion);
   Action action;
   register_evaluate(app, action);
   register_fsm(app, action);

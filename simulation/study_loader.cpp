@@ -10,6 +10,7 @@
 #include "core/protocol/study_record.h"
 #include "core/util/json_document.h"
 #include "core/util/text_file.h"
+#include "core/version.h"
 #include "simulation/design.h"
 #include "tasks/task_catalog.h"
 #include "tasks/task_file.h"
@@ -230,7 +231,7 @@ StudyLoad load_study(const std::string& path, StudyCheckPurpose purpose) {
   loaded.snapshot.source = absolute(path);
   loaded.snapshot.base_dir = absolute(loaded.study.base_dir);
   loaded.snapshot.study_text = *text;
-  loaded.snapshot.version = AUTOMODE_VERSION;
+  loaded.snapshot.version = kAutomodeVersion;
   for (StudyIssue& i : check_study(loaded.study, purpose)) out.issues.push_back(std::move(i));
   Loader loader(loaded, out.issues);
   loader.tasks();

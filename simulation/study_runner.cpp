@@ -21,6 +21,7 @@
 #include "core/util/file_write.h"
 #include "core/util/json_document.h"
 #include "core/util/text_file.h"
+#include "core/version.h"
 #include "simulation/design.h"
 #include "simulation/evaluation.h"
 #include "simulation/pseudo_reality.h"
@@ -106,7 +107,7 @@ DesignSettings design_settings(const Study& study, const StudyMethod& m, const L
   d.task_text = t.text;
   d.budget = m.budget.at(t.key);
   d.seed = study_design_seed(study, m.name, t.key);
-  d.version = AUTOMODE_VERSION;
+  d.version = kAutomodeVersion;
   d.min_survival = m.settings.min_survival;
   d.post_selection = m.settings.post_selection;
   d.elitist = m.settings.elitist;
@@ -177,7 +178,7 @@ class Runner {
   Expected<StudyRunSummary> run(bool fresh) {
     StudyLog log(dir_ + "/log.jsonl");
     if (!log.ok()) return Error{dir_ + "/log.jsonl: cannot write"};
-    log.event({{"event", fresh ? "start" : "continue"}, {"study", s_.study.name}, {"version", AUTOMODE_VERSION}, {"jobs", o_.jobs}});
+    log.event({{"event", fresh ? "start" : "continue"}, {"study", s_.study.name}, {"version", kAutomodeVersion}, {"jobs", o_.jobs}});
     for (const LoadedTask& t : s_.tasks) worlds_[t.key] = std::make_unique<World>(t.definition);
 
     auto designs = design_phase(log);
@@ -351,7 +352,7 @@ class Runner {
           }
           rec.cost = run_cost(rec.score, w_of(p.task).task.objective.direction == Direction::Max, rec.flags);
           rec.design_hash = rows.at({p.method, p.task}).design_hash;
-          rec.version = AUTOMODE_VERSION;
+          rec.version = kAutomodeVersion;
           auto a = (*writer)->append(rec);
           if (!a) {
             failure = a.error();

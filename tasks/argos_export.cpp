@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/util/number_format.h"
+#include "core/version.h"
 
 namespace automode {
 
@@ -275,7 +276,7 @@ Expected<ArgosExport> export_argos(const TaskDefinition& task, const ArgosExport
 
   XmlOut x;
   x.line(0, "<?xml version=\"1.0\" ?>");
-  x.comment(0, "AutoMoDe Studio " AUTOMODE_VERSION " export: task " + task.id + " (" + task.name + "), " +
+  x.comment(0, "AutoMoDe Studio " + std::string(kAutomodeVersion) + " export: task " + task.id + " (" + task.name + "), " +
                    std::to_string(task.robot_count) + " e-pucks, " + num(task.duration_s) + " s, seed " +
                    std::to_string(o.random_seed) + ". Run with argos3 -c FILE; relative library paths are relative to the directory argos3 runs in.");
   x.line(0, "<argos-configuration>");

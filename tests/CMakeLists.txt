@@ -23,37 +23,50 @@ if(TARGET headless_tests)
   # the MPI design's slot-time accounting has no MPI in it: tested directly
   target_sources(headless_tests PRIVATE ${PROJECT_SOURCE_DIR}/headless/mpi_batch_waits.cpp)
   target_include_directories(headless_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  # what this automode can draw (the engine build: neither plots nor, without Graphviz, fsm svg)
+  if(TARGET automode_views)
+    target_compile_definitions(headless_tests PRIVATE AUTOMODE_CLI_DRAWS=1)
+  else()
+    target_compile_definitions(headless_tests PRIVATE AUTOMODE_CLI_DRAWS=0)
+  endif()
+  if(TARGET PkgConfig::GRAPHVIZ)
+    target_compile_definitions(headless_tests PRIVATE AUTOMODE_CLI_GRAPHVIZ=1)
+  else()
+    target_compile_definitions(headless_tests PRIVATE AUTOMODE_CLI_GRAPHVIZ=0)
+  endif()
 endif()
 
-# GUI tests (QtTest, offscreen): one executable and one ctest named gui_<file stem> per test file.
-# They all compile with the same flags, so they share one precompiled header of Qt's headers.
-add_library(gui_test_pch OBJECT gui_test_pch.cpp)
-target_include_directories(gui_test_pch PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(gui_test_pch PRIVATE automode_app Qt6::Test)
-target_compile_definitions(gui_test_pch PRIVATE AUTOMODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AUTOMODE_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
-target_precompile_headers(gui_test_pch PRIVATE <QtTest> <QtWidgets> <QtGui> <string> <vector>)
-function(automode_gui_tests dir)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
-  foreach(source ${sources})
-    get_filename_component(stem ${source} NAME_WE)
-    string(REGEX REPLACE "_test$" "" stem ${stem})
-    set(name gui_${stem})
-    add_executable(${name} ${source})
-    set_target_properties(${name} PROPERTIES AUTOMOC ON)
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
-    target_compile_definitions(${name} PRIVATE AUTOMODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      AUTOMODE_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
-    target_precompile_headers(${name} REUSE_FROM gui_test_pch)
-    add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES LABELS gui
-      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
-  endforeach()
-endfunction()
-file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
-automode_gui_tests(views automode_app)  # automode_app: the same flags as the app tests, for the shared header
-automode_gui_tests(app automode_app)
+if(TARGET automode_app)
+  # GUI tests (QtTest, offscreen): one executable and one ctest named gui_<file stem> per test file.
+  # They all compile with the same flags, so they share one precompiled header of Qt's headers.
+  add_library(gui_test_pch OBJECT gui_test_pch.cpp)
+  target_include_directories(gui_test_pch PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(gui_test_pch PRIVATE automode_app Qt6::Test)
+  target_compile_definitions(gui_test_pch PRIVATE AUTOMODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AUTOMODE_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+  target_precompile_headers(gui_test_pch PRIVATE <QtTest> <QtWidgets> <QtGui> <string> <vector>)
+  function(automode_gui_tests dir)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+    foreach(source ${sources})
+      get_filename_component(stem ${source} NAME_WE)
+      string(REGEX REPLACE "_test$" "" stem ${stem})
+      set(name gui_${stem})
+      add_executable(${name} ${source})
+      set_target_properties(${name} PROPERTIES AUTOMOC ON)
+      target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+      target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test)
+      target_compile_definitions(${name} PRIVATE AUTOMODE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        AUTOMODE_LIB_DIR="${CMAKE_LIBRARY_OUTPUT_DIRECTORY}")
+      target_precompile_headers(${name} REUSE_FROM gui_test_pch)
+      add_test(NAME ${name} COMMAND ${name})
+      set_tests_properties(${name} PROPERTIES LABELS gui
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+    endforeach()
+  endfunction()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
+  automode_gui_tests(views automode_app)  # automode_app: the same flags as the app tests, for the shared header
+  automode_gui_tests(app automode_app)
+endif()
 
 # U-Human controller libraries built against the SDK header, as a user's project builds them
 function(automode_test_controller name source)

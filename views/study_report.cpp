@@ -5,6 +5,7 @@
 #include <QSaveFile>
 #include <cmath>
 
+#include "core/version.h"
 #include "views/expected_rank_plot.h"
 #include "views/offscreen_render.h"
 #include "views/study_boxplots.h"
@@ -153,7 +154,7 @@ std::string study_report_html(const StudyAnalysis& a, const StudyInfo& info, con
   meta("methods", join(a.methods));
   meta("automode version of the runs", versions);
   if (!info.version.empty()) meta("automode version that started the study", info.version);
-  meta("report written by", std::string("automode ") + AUTOMODE_VERSION);
+  meta("report written by", std::string("automode ") + kAutomodeVersion);
   meta("significance level", shown(a.alpha));
   h += "</table>\n";
 
@@ -203,9 +204,7 @@ std::string study_report_html(const StudyAnalysis& a, const StudyInfo& info, con
     h += "</table>\n";
   }
   h += "<h2>Tables</h2>\n<ul>\n";
-  std::vector<std::string> tables = {"ranks.csv", "friedman.csv", "summary.csv", "runs-ranked.csv"};
-  if (!a.within_task.empty()) tables.insert(tables.end(), {"ranks-within-task.csv", "friedman-within-task.csv"});
-  for (const std::string& t : tables) h += "<li><a href=\"" + t + "\">" + t + "</a></li>\n";
+  for (const ReportTable& t : study_report_tables(a)) h += "<li><a href=\"" + t.file + "\">" + t.file + "</a></li>\n";
   h += "</ul>\n</body>\n</html>\n";
   return h;
 }
@@ -233,12 +232,8 @@ Expected<std::vector<std::string>> write_study_report(const StudyAnalysis& a, co
   };
   auto failed = [&]() { return Error{error.toStdString()}; };
 
-  if (!text("ranks.csv", ranks_csv(a)) || !text("friedman.csv", friedman_csv(a)) || !text("summary.csv", summary_csv(a)) ||
-      !text("runs-ranked.csv", ranked_runs_csv(a)))
-    return failed();
-  if (!a.within_task.empty() &&
-      (!text("ranks-within-task.csv", ranks_csv(a, true)) || !text("friedman-within-task.csv", friedman_csv(a, true))))
-    return failed();
+  for (const ReportTable& t : study_report_tables(a))
+    if (!text(t.file, t.content)) return failed();
   std::vector<const RankAnalysis*> rankings;
   for (const RankAnalysis& r : a.rankings) rankings.push_back(&r);
   for (const RankAnalysis& r : a.within_task) rankings.push_back(&r);

@@ -436,4 +436,16 @@ std::string ranked_runs_csv(const StudyAnalysis& a) {
   return out;
 }
 
+std::vector<ReportTable> study_report_tables(const StudyAnalysis& a) {
+  std::vector<ReportTable> tables = {{"ranks.csv", ranks_csv(a)},
+                                     {"friedman.csv", friedman_csv(a)},
+                                     {"summary.csv", summary_csv(a)},
+                                     {"runs-ranked.csv", ranked_runs_csv(a)}};
+  if (!a.within_task.empty()) {
+    tables.push_back({"ranks-within-task.csv", ranks_csv(a, true)});
+    tables.push_back({"friedman-within-task.csv", friedman_csv(a, true)});
+  }
+  return tables;
+}
+
 }  // namespace automode

@@ -126,4 +126,12 @@ std::string ranked_runs_csv(const StudyAnalysis& a);
 /// number format of the tables
 std::string format_table_number(double v);
 
+struct ReportTable {
+  std::string file;     ///< "ranks.csv", …
+  std::string content;  ///< its CSV text
+};
+/// Every table of a study report, in the order the report lists them: the ranks, Friedman,
+/// summary and ranked runs, then the within-task ranks and Friedman when computed.
+std::vector<ReportTable> study_report_tables(const StudyAnalysis& a);
+
 }  // namespace automode

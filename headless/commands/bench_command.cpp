@@ -4,6 +4,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "core/version.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
 #include "headless/commands/bench_mix.h"
@@ -109,7 +110,7 @@ std::vector<std::string> bench_tasks(const std::string& task) {
 }
 
 int run_bench(const BenchOptions& o, const DesignInput& design, int runs) {
-  nlohmann::json out{{"version", AUTOMODE_VERSION},
+  nlohmann::json out{{"version", kAutomodeVersion},
                      {"jobs", o.jobs},
                      {"physics", physics_settings_json(SimulationOptions{})},
                      {"tasks", nlohmann::json::array()}};

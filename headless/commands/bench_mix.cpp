@@ -15,6 +15,7 @@
 #include "core/design/parameter_space.h"
 #include "core/util/csv.h"
 #include "core/util/json_document.h"
+#include "core/version.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "headless/commands/bench_resources.h"
@@ -128,7 +129,7 @@ void print_mix_row(const MixRow& r) {
 
 int run_mix(const std::vector<std::string>& tasks, int runs, int jobs, bool json) {
   const auto sample = parse_fsm_list(bench_resource(kMixFile), std::string("resources/bench/") + kMixFile);
-  nlohmann::json out{{"version", AUTOMODE_VERSION},
+  nlohmann::json out{{"version", kAutomodeVersion},
                      {"jobs", jobs},
                      {"physics", physics_settings_json(SimulationOptions{})},
                      {"mix", {{"pfsms", sample.size()},
@@ -226,7 +227,7 @@ int generate_mix(const MixGenerateOptions& o) {
     throw UsageError("--mix-generate needs at least one --mix-ledger DIR/evaluations.csv");
   std::string csv = "id,source,fsm\n";
   nlohmann::json provenance{{"format", "automode-studio-bench-mix/1"},
-                            {"version", AUTOMODE_VERSION},
+                            {"version", kAutomodeVersion},
                             {"made_by", "automode bench --mix-generate (tools/make_bench_mix.sh)"}};
   // the uniform sampler of Chocolate's first iteration, on its own stream: `design --method
   // chocolate --seed S` draws these same PFSMs first (duplicates kept, as the design keeps them)

@@ -14,6 +14,7 @@
 #include "core/statistics/mann_whitney.h"
 #include "core/util/csv.h"
 #include "core/util/number_format.h"
+#include "core/version.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "headless/commands/bench_resources.h"
@@ -59,7 +60,7 @@ int run_scores(const ScoresOptions& o) {
     std::cout << csv.str();
     return kExitOk;
   }
-  const nlohmann::json meta{{"version", AUTOMODE_VERSION},
+  const nlohmann::json meta{{"version", kAutomodeVersion},
                             {"made_by", "automode bench --scores"},
                             {"first_seed", 1},
                             {"runs", o.runs},
@@ -188,7 +189,7 @@ int compare_scores(const CompareOptions& o) {
     if (!before.scores.count(key)) only_after.push_back(key.first + "/" + key.second);
 
   if (o.json) {
-    nlohmann::json j{{"version", AUTOMODE_VERSION},
+    nlohmann::json j{{"version", kAutomodeVersion},
                      {"before", o.before},
                      {"after", o.after},
                      {"median_tolerance", o.median_tolerance},

@@ -5,6 +5,7 @@
 
 #include "core/design/design_job.h"
 #include "core/util/number_format.h"
+#include "core/version.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
 #include "headless/design_input.h"
@@ -47,7 +48,7 @@ DesignJob open_design_job(const DesignArgs& a) {
     s.task_text = *text;
     s.budget = a.budget;
     s.seed = a.seed;
-    s.version = AUTOMODE_VERSION;
+    s.version = kAutomodeVersion;
     s.min_survival = a.min_survival;
     s.post_selection = a.post_selection;
     s.elitist = a.elitist;

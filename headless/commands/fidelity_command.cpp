@@ -1,9 +1,6 @@
 // automode fidelity --reference FILE.csv: runs the reference's (task, FSM) pairs here on as many
-// seeds (1…N) and compares the distributions (issue 13). The scatter plots are Qt painters
-// (views/), rendered offscreen as `study analyze` renders its boxplots.
-#include <QGuiApplication>
-#include <QString>
-#include <cctype>
+// seeds (1…N) and compares the distributions (issue 13). The scatter plots are drawn by
+// headless/drawing/ (Qt painters, or nothing in the engine build).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,12 +8,10 @@
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
+#include "headless/drawing/report_drawing.h"
 #include "headless/evaluation_report.h"
 #include "headless/fidelity_report.h"
-#include "headless/offscreen_qt.h"
 #include "simulation/world.h"
-#include "views/fidelity_scatter.h"
-#include "views/offscreen_render.h"
 
 namespace automode::cli {
 
@@ -30,13 +25,6 @@ struct FidelityArgs {
   int jobs = 0;
 };
 
-// "SCA" → "sca", "my task" → "my-task": a file name part
-std::string file_part(const std::string& name) {
-  std::string s;
-  for (char c : name) s += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::tolower(c)) : '-';
-  return s.empty() ? std::string("task") : s;
-}
-
 void write_outputs(const FidelityRun& run, const FidelityArgs& args) {
   namespace fs = std::filesystem;
   make_directory(args.out_dir);
@@ -44,21 +32,8 @@ void write_outputs(const FidelityRun& run, const FidelityArgs& args) {
   write_file_atomically(path("pairs.csv"), fidelity_pairs_csv(run));
   write_file_atomically(path("tasks.csv"), fidelity_tasks_csv(run));
   write_file_atomically(path("runs.csv"), fidelity_runs_csv(run));
-  const auto app = start_offscreen_qt();  // fonts for the painter
-  for (size_t t = 0; t < run.reference->tasks.size(); ++t) {
-    const ReferenceTask& task = run.reference->tasks[t];
-    views::FidelityScatterOptions o;
-    o.reference_label = QString::fromStdString(args.reference_label);
-    o.lower_is_better = task.definition.objective.direction == Direction::Min;
-    const views::PaintFunction paint = [&](QPainter& p, QRectF area) {
-      views::paint_fidelity_scatter(p, area, run.analysis, task.name, o);
-    };
-    const std::string base = path("scatter-" + file_part(task.name));
-    QString error;
-    const QString title = QString::fromStdString(task.name + ": median here against " + args.reference_label);
-    if (!views::render_svg_and_png(QString::fromStdString(base), views::fidelity_scatter_size(), paint, &error, title))
-      throw UsageError(error.toStdString());
-  }
+  write_fidelity_scatters(run, args.out_dir, args.reference_label);
+  if (const std::string why = drawing_unavailable(); !why.empty()) std::cerr << "automode: fidelity: no scatter plots: " << why << "\n";
   // last, so a complete fidelity.json means a complete directory
   write_file_atomically(path("fidelity.json"), fidelity_json(run));
 }

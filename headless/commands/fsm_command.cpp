@@ -6,7 +6,7 @@
 #include "headless/cli_error.h"
 #include "headless/command.h"
 #include "headless/design_input.h"
-#include "headless/graphviz_render.h"
+#include "headless/drawing/graphviz_render.h"
 
 namespace automode::cli {
 

@@ -10,6 +10,7 @@
 #include "core/design/parameter_space.h"
 #include "core/protocol/design_file.h"
 #include "core/util/number_format.h"
+#include "core/version.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
@@ -61,7 +62,7 @@ void register_quality(CLI::App& app, Action& action) {
       const bool maximise = task.objective.direction == Direction::Max;
       std::string csv = "task,method,design_seed,assessment_seed,score,design\n";
       nlohmann::json summary{{"task", task.id}, {"budget", a->budget}, {"designs", a->designs},
-                             {"assessment_seeds", a->assess}, {"version", AUTOMODE_VERSION}, {"methods", nlohmann::json::object()}};
+                             {"assessment_seeds", a->assess}, {"version", kAutomodeVersion}, {"methods", nlohmann::json::object()}};
       auto assess = [&](const std::string& label, const std::string& design_text, int design_seed) {
         auto parsed = parse_design(design_text);
         if (!parsed) throw UsageError(label + ": " + parsed.error().message);

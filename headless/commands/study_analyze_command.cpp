@@ -1,8 +1,6 @@
 // automode study analyze DIR [-o REPORT_DIR] [--rank-within-task]: the study's statistics and report
-// (protocol-and-analysis.md §5). The painters are Qt (views/), so this one command starts a
-// QGuiApplication, on the offscreen platform unless the user chose one.
-#include <QGuiApplication>
-#include <QString>
+// (protocol-and-analysis.md §5). The plots and report.html are drawn by headless/drawing/ (Qt
+// painters offscreen; the tables alone in the engine build).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,8 +10,7 @@
 #include "core/protocol/study_analysis.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
-#include "headless/offscreen_qt.h"
-#include "views/study_report.h"
+#include "headless/drawing/report_drawing.h"
 
 namespace automode::cli {
 
@@ -25,7 +22,10 @@ struct AnalyzeArgs {
 };
 
 std::string shown(double v, int digits = 4) {
-  return std::isfinite(v) ? QString::number(v, 'g', digits).toStdString() : std::string("NA");
+  if (!std::isfinite(v)) return "NA";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
 }
 
 void print_summary(const StudyAnalysis& a, const std::string& report_dir, size_t files) {
@@ -70,9 +70,10 @@ int analyze(const AnalyzeArgs& args) {
   analysis->notes = warnings;
 
   const std::string report_dir = args.report_dir.empty() ? (fs::path(args.dir) / "report").string() : args.report_dir;
-  const auto app = start_offscreen_qt();  // fonts for the painters
-  auto written = views::write_study_report(*analysis, *info, report_dir, args.dir);
+  auto written = write_study_report_files(*analysis, *info, report_dir, args.dir);
   if (!written) throw UsageError(written.error().message);
+  if (const std::string why = drawing_unavailable(); !why.empty())
+    std::cerr << "automode: study analyze: the tables only, no boxplots, rank plots or report.html: " << why << "\n";
   print_summary(*analysis, report_dir, written->size());
   return kExitOk;
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/design_runner.h"
+#include "core/version.h"
 #include "simulation/run_evaluator_threads.h"
 #include "tasks/task_catalog.h"
 #include "tasks/task_file.h"
@@ -33,7 +34,7 @@ DesignSettings settings(uint64_t seed) {
   s.task_text = *find_task_text("smoke");
   s.budget = kBudget;
   s.seed = seed;
-  s.version = AUTOMODE_VERSION;
+  s.version = kAutomodeVersion;
   return s;
 }
 

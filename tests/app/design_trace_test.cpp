@@ -9,6 +9,7 @@
 
 #include "app/design_runner.h"
 #include "app/design_trace.h"
+#include "core/version.h"
 #include "simulation/design.h"
 #include "simulation/run_evaluator_threads.h"
 #include "tasks/task_catalog.h"
@@ -27,7 +28,7 @@ DesignSettings settings() {
   s.task_text = *find_task_text("smoke");
   s.budget = 900;
   s.seed = 5;
-  s.version = AUTOMODE_VERSION;
+  s.version = kAutomodeVersion;
   return s;
 }
 

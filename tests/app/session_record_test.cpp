@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/session_record.h"
+#include "core/version.h"
 
 using namespace automode;
 using namespace automode::studio;
@@ -51,7 +52,7 @@ class SessionRecordTest : public QObject {
     QCOMPARE(s->task_id, std::string("smoke"));
     QCOMPARE(s->designer, std::string("Ada"));
     QCOMPARE(s->budget_s, 14400.0);
-    QCOMPARE(s->version, std::string(AUTOMODE_VERSION));
+    QCOMPARE(s->version, std::string(kAutomodeVersion));
     QVERIFY(s->task_text.find("\"smoke\"") != std::string::npos);  // the built-in task's JSON
     QCOMPARE(s->started.size(), size_t(20));                         // 2024-05-01T12:00:00Z
     QCOMPARE(s->started.back(), 'Z');

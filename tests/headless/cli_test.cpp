@@ -94,6 +94,11 @@ TEST(Cli, FsmDotAndSvg) {
   EXPECT_EQ(dot.out.rfind("digraph finite_state_machine{rankdir=LR;", 0), 0u);
   const std::string svg = temp_path("fig2.svg");
   auto r = run_cli("fsm svg --fsm " + kFig2 + " -o " + svg);
+  if (AUTOMODE_CLI_GRAPHVIZ == 0) {  // built without Graphviz: said, and pointed at `fsm dot`
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("built without Graphviz"), std::string::npos) << r.err;
+    return;
+  }
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(testing::slurp(svg).find("<svg"), std::string::npos);
 }

@@ -131,6 +131,11 @@ TEST_F(FidelityCli, OwnScoresAsTheReferenceAgree) {
   EXPECT_EQ(j["pairs"][0]["here"], j["pairs"][0]["reference"]);
   const auto runs = slurp(out + "/runs.csv");
   EXPECT_EQ(runs.substr(0, runs.find('\n')), "task,id,seed,score");
+  if (AUTOMODE_CLI_DRAWS == 0) {  // the engine build: the tables, no plots, and a note that says so
+    EXPECT_FALSE(fs::exists(out + "/scatter-aac.svg"));
+    EXPECT_NE(r.err.find("no scatter plots: this automode was built without Qt"), std::string::npos) << r.err;
+    return;
+  }
   for (const char* f : {"scatter-aac.svg", "scatter-aac.png"}) EXPECT_GT(fs::file_size(out + "/" + f), 1000u) << f;
   EXPECT_NE(slurp(out + "/scatter-aac.svg").find("median in reference"), std::string::npos);
 }

@@ -97,11 +97,13 @@ TEST(StudyAnalyzeCli, WritesTheReportWithRanksAsR) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("pseudo-reality: k = 3, b = 8"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("dropped blocks: 1"), std::string::npos) << r.out;
-  for (const char* f : {"ranks.csv", "friedman.csv", "summary.csv", "runs-ranked.csv", "report.html",
-                        "expected-ranks-pseudo-reality.svg", "expected-ranks-pseudo-reality.png",
+  for (const char* f : {"ranks.csv", "friedman.csv", "summary.csv", "runs-ranked.csv"}) EXPECT_TRUE(fs::exists(report + "/" + f)) << f;
+  // the engine build (no Qt) writes the tables and says that the rest needs the studio build
+  for (const char* f : {"report.html", "expected-ranks-pseudo-reality.svg", "expected-ranks-pseudo-reality.png",
                         "expected-ranks-simulation.svg", "expected-ranks-simulation.png", "boxplots-sca.svg",
                         "boxplots-sca.png", "boxplots-spc.svg", "boxplots-spc.png"})
-    EXPECT_TRUE(fs::exists(report + "/" + f)) << f;
+    EXPECT_EQ(fs::exists(report + "/" + f), AUTOMODE_CLI_DRAWS == 1) << f;
+  EXPECT_EQ(r.err.find("built without Qt") != std::string::npos, AUTOMODE_CLI_DRAWS == 0) << r.err;
 
   const std::string ranks = slurp(report + "/ranks.csv");
   EXPECT_EQ(ranks.substr(0, ranks.find('\n')), "environment,method,rank_sum,expected_rank,cd,ci_low,ci_high");
@@ -143,6 +145,7 @@ TEST(StudyAnalyzeCli, WritesTheReportWithRanksAsR) {
   EXPECT_NE(slurp(report + "/runs-ranked.csv").find("\n14,sca,pseudo-reality,Vanilla,4,1004,2,-2,,00000000000000b1,1.0.0,\n"),
             std::string::npos);
 
+  if (AUTOMODE_CLI_DRAWS == 0) return;
   const std::string html = slurp(report + "/report.html");
   EXPECT_EQ(count(html, "<svg"), 4u);  // two expected-rank plots, two task panels, inline
   EXPECT_EQ(count(html, "<?xml"), 0u);
@@ -155,8 +158,8 @@ TEST(StudyAnalyzeCli, DefaultReportDirectoryAndWithinTaskCheck) {
   const std::string dir = fixture_dir("study_analyze_default", kRuns, false);
   const CliResult r = run_cli("study analyze " + dir + " --rank-within-task");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(dir + "/report/report.html"));
-  EXPECT_TRUE(fs::exists(dir + "/report/expected-ranks-pseudo-reality-within-task.svg"));
+  EXPECT_EQ(fs::exists(dir + "/report/report.html"), AUTOMODE_CLI_DRAWS == 1);
+  EXPECT_EQ(fs::exists(dir + "/report/expected-ranks-pseudo-reality-within-task.svg"), AUTOMODE_CLI_DRAWS == 1);
   // R (the ms function of tests/core/protocol/study_analysis_test.cpp on the pseudo-reality costs)
   //   → T 5.8197674418604652, p 0.054482064624676557
   auto f = rows_by_key(slurp(dir + "/report/friedman-within-task.csv"));
@@ -174,7 +177,9 @@ TEST(StudyAnalyzeCli, AnUnfinishedLastLineIsLeftOutAndReported) {
   const CliResult r = run_cli("study analyze " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: " + dir + "/runs.csv:34: unfinished last line left out"), std::string::npos) << r.err;
-  EXPECT_NE(slurp(dir + "/report/report.html").find("runs.csv:34: unfinished last line left out"), std::string::npos);
+  if (AUTOMODE_CLI_DRAWS == 1) {
+    EXPECT_NE(slurp(dir + "/report/report.html").find("runs.csv:34: unfinished last line left out"), std::string::npos);
+  }
 }
 
 TEST(StudyAnalyzeCli, BadInputExitsTwoNamingThePlace) {

@@ -1,5 +1,6 @@
 // Running a study end to end on the smoke task: the files it writes, independence of the number
 // of threads, interruption and resume, and refusal of a directory holding another study.
+#include "core/version.h"
 #include "simulation/study_runner.h"
 
 #include <gtest/gtest.h>
@@ -84,7 +85,7 @@ TEST_F(StudyRunnerTest, WritesEveryFileOfTheOutputDirectory) {
     EXPECT_EQ(r.seed, s.seed);
     EXPECT_EQ(r.environment, s.environment);
     EXPECT_EQ(r.cost, -r.score);  // smoke is maximised
-    EXPECT_EQ(r.version, AUTOMODE_VERSION);
+    EXPECT_EQ(r.version, kAutomodeVersion);
     const DesignRow* d = nullptr;
     for (const DesignRow& row : *designs)
       if (row.method == r.method) d = &row;

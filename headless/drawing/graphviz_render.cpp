@@ -1,4 +1,4 @@
-#include "headless/graphviz_render.h"
+#include "headless/drawing/graphviz_render.h"
 
 #include <graphviz/gvc.h>
 

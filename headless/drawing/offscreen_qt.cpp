@@ -1,4 +1,4 @@
-#include "headless/offscreen_qt.h"
+#include "headless/drawing/offscreen_qt.h"
 
 #include <QByteArray>
 #include <QGuiApplication>
