@@ -8,15 +8,26 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # bit-identical runs in every build (robot-model.md §12): no contraction into FMA
 add_compile_options(-Wall -Wextra -ffp-contract=off)
-# g++ 12 reports -Wrestrict false positives inside std::string at -O2/-O3 (GCC bug 105329), and
-# -Wstringop-overflow ones inside libstdc++'s string and vector copies, whose inlining changes
-# with precompiled headers
-add_compile_options(-Wno-restrict -Wno-stringop-overflow)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # g++ 12 reports -Wrestrict false positives inside std::string at -O2/-O3 (GCC bug 105329), and
+  # -Wstringop-overflow ones inside libstdc++'s string and vector copies, whose inlining changes
+  # with precompiled headers
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow)
+endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# libFuzzer targets of every reader (fuzz/, docs/reliability.md): clang, the engine only
+option(AUTOMODE_FUZZ "Build the readers' libFuzzer targets (clang) instead of the tools" OFF)
+if(AUTOMODE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AUTOMODE_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(AUTOMODE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(AUTOMODE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -26,7 +37,7 @@ endif()
 # The studio (Qt 6: automode-studio, the painters, the CLI's plots) is on unless Qt is disabled:
 # `cmake --preset engine` builds the engine and the automode CLI alone, for a cluster node
 # without Qt (docs/cluster.md).
-if(CMAKE_DISABLE_FIND_PACKAGE_Qt6)
+if(CMAKE_DISABLE_FIND_PACKAGE_Qt6 OR AUTOMODE_FUZZ)
   set(studio_default OFF)
 else()
   set(studio_default ON)
@@ -55,6 +66,10 @@ endif()
 add_subdirectory(core)
 add_subdirectory(tasks)
 add_subdirectory(simulation)
+if(AUTOMODE_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 if(AUTOMODE_STUDIO)
   add_subdirectory(views)
 endif()

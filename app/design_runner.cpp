@@ -50,8 +50,8 @@ Expected<DesignBudgetUse> read_design_budget_use(const std::string& path) {
   DesignBudgetUse u;
   u.used = j["simulations_used"].get<long>();
   u.budget = j["budget"].get<long>();
-  u.iterations = j.value("iterations", 0);
-  u.stop_reason = j.value("stop_reason", std::string());
+  u.iterations = json_value_or(j, "iterations", 0);
+  u.stop_reason = json_value_or(j, "stop_reason", std::string());
   return u;
 }
 

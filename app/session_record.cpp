@@ -134,7 +134,7 @@ Expected<bool> read_line(const LineReader& r, SessionSummary& s) {
     s.submitted_fsm = *fsm;
     s.submitted_t = *t;
     if (r.j.contains("over_budget") && !r.j["over_budget"].is_boolean()) return r.error("expected true or false \"over_budget\"");
-    s.over_budget = r.j.value("over_budget", false);
+    s.over_budget = json_value_or(r.j, "over_budget", false);
   } else {
     return r.error("unknown line type \"" + *type + "\": expected edit, test, resume or submit");
   }

@@ -186,7 +186,7 @@ Expected<DesignJob> DesignJob::resume(const std::string& dir) {
   const auto text = read_text_file(path, path + ": cannot read: is " + dir + " a design directory?");
   if (!text) return text.error();
   const nlohmann::json j = parse_json_or_discarded(*text);
-  if (j.is_discarded() || !j.is_object() || j.value("format", "") != kSettingsFormat)
+  if (j.is_discarded() || !j.is_object() || json_value_or(j, "format", "") != kSettingsFormat)
     return Error{path + ": corrupted settings: expected a JSON object of format " + std::string(kSettingsFormat)};
   DesignSettings s;
   try {
@@ -199,7 +199,7 @@ Expected<DesignJob> DesignJob::resume(const std::string& dir) {
     const auto& o = j.at("options");
     s.min_survival = o.at("min_survival").get<int>();
     s.post_selection = o.at("post_selection").get<bool>();
-    s.elitist = o.value("elitist", false);
+    s.elitist = json_value_or(o, "elitist", false);
     s.uniform_mutation = o.at("uniform_mutation").get<bool>();
   } catch (const nlohmann::json::exception& e) {
     return Error{path + ": corrupted settings: " + e.what()};
@@ -268,7 +268,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
 
   // the task's direction turns the mean cost back into a mean score
   const nlohmann::json task = parse_json_or_discarded(s.task_text);
-  const bool maximise = task.is_object() && task.contains("objective") && task["objective"].value("direction", "max") == "max";
+  const bool maximise = task.is_object() && task.contains("objective") && json_value_or(task["objective"], "direction", "max") == "max";
   nlohmann::json best;
   if (result.best.rfind(kWeightsPrefix, 0) == 0) {
     std::istringstream in(result.best.substr(kWeightsPrefix.size()));

@@ -6,12 +6,13 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
 #include "core/util/csv.h"
 #include "core/util/number_format.h"
+#include "core/util/text_file.h"
 
 namespace automode {
 
@@ -31,50 +32,57 @@ double parse_cost(const std::string& s) {
 
 }  // namespace
 
+Expected<LedgerContent> parse_ledger(std::string_view content, const std::string& path) {
+  LedgerContent out;
+  size_t pos = 0;
+  int line_no = 0;
+  std::vector<std::string> f;
+  while (pos < content.size()) {
+    const size_t nl = content.find('\n', pos);
+    if (nl == std::string_view::npos) break;  // torn last line: left out
+    const std::string line(content.substr(pos, nl - pos));
+    ++line_no;
+    if (line_no == 1) {
+      if (line != kLedgerHeader) return Error{path + ":1: not a run ledger (expected the header " + std::string(kLedgerHeader) + ")"};
+    } else {
+      if (!split_csv_line(line, f) || f.size() != 16)
+        return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: expected 16 fields"};
+      auto seed = parse_integral(f[8]);
+      auto score = parse_real(f[9]);
+      const double cost = parse_cost(f[10]);
+      if (!seed || (!score && f[9] != "nan") || (std::isnan(cost) && f[10] != "nan"))
+        return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: bad seed, score or cost"};
+      RunOutcome o;
+      o.score = score ? *score : std::numeric_limits<double>::quiet_NaN();
+      o.cost = cost;
+      o.failed = std::isinf(cost) && cost > 0;
+      std::stringstream flags(f[11]);
+      for (std::string flag; std::getline(flags, flag, ';');)
+        if (!flag.empty()) o.flags.push_back(flag);
+      auto wall = parse_real(f[12]);
+      o.wall_ms = wall ? *wall : 0;
+      out.runs[std::make_pair(f[15], static_cast<uint64_t>(*seed))].push_back(o);
+    }
+    pos = nl + 1;
+    out.complete_bytes = pos;
+  }
+  return out;
+}
+
 Expected<std::unique_ptr<LedgerEvaluator>> LedgerEvaluator::open(const std::string& path, RunEvaluator& inner,
                                                                  const std::string& design_id, const std::string& method,
                                                                  const std::string& version, int n_sub) {
   Replay cache;
   long keep_bytes = 0;
-  bool exists = false;
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (in) {
-      exists = true;
-      std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      size_t pos = 0;
-      int line_no = 0;
-      std::vector<std::string> f;
-      while (pos < content.size()) {
-        const size_t nl = content.find('\n', pos);
-        if (nl == std::string::npos) break;  // torn last line: dropped below
-        const std::string line = content.substr(pos, nl - pos);
-        ++line_no;
-        if (line_no == 1) {
-          if (line != kLedgerHeader) return Error{path + ":1: not a run ledger (expected the header " + std::string(kLedgerHeader) + ")"};
-        } else {
-          if (!split_csv_line(line, f) || f.size() != 16)
-            return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: expected 16 fields"};
-          auto seed = parse_integral(f[8]);
-          auto score = parse_real(f[9]);
-          const double cost = parse_cost(f[10]);
-          if (!seed || (!score && f[9] != "nan") || (std::isnan(cost) && f[10] != "nan"))
-            return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: bad seed, score or cost"};
-          RunOutcome o;
-          o.score = score ? *score : std::numeric_limits<double>::quiet_NaN();
-          o.cost = cost;
-          o.failed = std::isinf(cost) && cost > 0;
-          std::stringstream flags(f[11]);
-          for (std::string flag; std::getline(flags, flag, ';');)
-            if (!flag.empty()) o.flags.push_back(flag);
-          auto wall = parse_real(f[12]);
-          o.wall_ms = wall ? *wall : 0;
-          cache[std::make_pair(f[15], static_cast<uint64_t>(*seed))].push_back(o);
-        }
-        pos = nl + 1;
-        keep_bytes = static_cast<long>(pos);
-      }
-    }
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path, ec);
+  if (exists) {
+    auto text = read_text_file(path);
+    if (!text) return text.error();
+    auto content = parse_ledger(*text, path);
+    if (!content) return content.error();
+    cache = std::move(content->runs);
+    keep_bytes = static_cast<long>(content->complete_bytes);
   }
   if (exists && ::truncate(path.c_str(), keep_bytes) != 0)
     return Error{path + ": cannot truncate the torn last row: " + std::strerror(errno)};

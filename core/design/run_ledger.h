@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "core/design/run_request.h"
@@ -19,6 +20,17 @@ namespace automode {
 inline constexpr const char* kLedgerHeader =
     "run,design_id,method,iteration,phase,task,instance,candidate,seed,score,cost,flags,wall_ms,version,n_sub,design";
 
+/// The complete rows of a ledger, by (design text, seed), in file order.
+using LedgerRuns = std::map<std::pair<std::string, uint64_t>, std::vector<RunOutcome>>;
+
+struct LedgerContent {
+  LedgerRuns runs;
+  size_t complete_bytes = 0;  ///< the header and the complete rows; a torn last line lies beyond
+};
+
+/// Reads a ledger's text; errors name `path` and the line. A torn last line is left out.
+Expected<LedgerContent> parse_ledger(std::string_view content, const std::string& path);
+
 class LedgerEvaluator : public RunEvaluator {
  public:
   /// Opens (or creates) the ledger at `path`; existing complete rows become the replay cache. A
@@ -27,7 +39,7 @@ class LedgerEvaluator : public RunEvaluator {
   static Expected<std::unique_ptr<LedgerEvaluator>> open(const std::string& path, RunEvaluator& inner,
                                                          const std::string& design_id, const std::string& method,
                                                          const std::string& version, int n_sub = 1);
-  using Replay = std::map<std::pair<std::string, uint64_t>, std::vector<RunOutcome>>;
+  using Replay = LedgerRuns;
   ~LedgerEvaluator() override;
 
   using RunEvaluator::run;

@@ -51,10 +51,10 @@ Expected<DesignFile> read_session(const std::string& content, const std::string&
       return Error{where + ": not a session record line (expected a JSON object with a \"type\")"};
     const std::string type = j["type"].get<std::string>();
     if (line_no == 1) {
-      if (type != "start" || j.value("format", "") != kSessionFormat)
+      if (type != "start" || json_value_or(j, "format", "") != kSessionFormat)
         return Error{where + ": not a C-Human session record (expected a \"start\" line of format " + std::string(kSessionFormat) + ")"};
-      f.task = j.value("task", "");
-      f.designer = j.value("designer", "");
+      f.task = json_value_or(j, "task", "");
+      f.designer = json_value_or(j, "designer", "");
       f.budget_s = j.contains("budget_s") && j["budget_s"].is_number() ? j["budget_s"].get<double>() : 0;
       continue;
     }
@@ -62,7 +62,7 @@ Expected<DesignFile> read_session(const std::string& content, const std::string&
       if (!j.contains("fsm") || !j["fsm"].is_string()) return Error{where + ": the submit line has no \"fsm\" string"};
       fsm = j["fsm"].get<std::string>();
       f.elapsed_s = j.contains("t") && j["t"].is_number() ? j["t"].get<double>() : 0;
-      f.over_budget = j.value("over_budget", false);
+      f.over_budget = json_value_or(j, "over_budget", false);
       submitted = true;
     }
   }
@@ -100,7 +100,7 @@ Expected<DesignFile> parse_design_file(const std::string& content, const std::st
   if (first != std::string::npos && content[first] == '{') {
     const json j = parse_json_or_discarded(content);
     if (j.is_discarded() || !j.is_object()) return Error{path + ": malformed JSON: expected an .fsm file or a design.json"};
-    const std::string format = j.value("format", "");
+    const std::string format = json_value_or(j, "format", "");
     DesignFile f;
     if (format == kFsmFormat) {
       f.kind = "fsm";
@@ -109,8 +109,8 @@ Expected<DesignFile> parse_design_file(const std::string& content, const std::st
     }
     if (format == kDesignFormat) {
       f.kind = "design";
-      f.task = j.value("task", "");
-      const json best = j.value("best", json::object());
+      f.task = json_value_or(j, "task", "");
+      const json best = json_value_or(j, "best", json::object());
       if (best.contains("fsm") && best["fsm"].is_string()) return with_text(std::move(f), best["fsm"].get<std::string>(), path + ": best.fsm");
       if (best.contains("weights") && best["weights"].is_array()) {
         std::string text(kWeightsPrefix);

@@ -18,7 +18,7 @@ std::string joined(const std::vector<std::string>& items) {
 
 class Checker {
  public:
-  Checker(const Study& study, StudyCheckPurpose purpose) : s_(study), purpose_(purpose) {
+  explicit Checker(const Study& study) : s_(study) {
     for (const StudyMethod& m : s_.methods) {
       if (m.kind == "u-human" && m.by_experts(s_.experts)) u_by_experts_ = true;
       if (m.kind == "c-human" && m.by_experts(s_.experts)) c_by_experts_ = true;
@@ -150,14 +150,13 @@ class Checker {
   }
 
   const Study& s_;
-  StudyCheckPurpose purpose_;
   bool u_by_experts_ = false, c_by_experts_ = false;
   std::vector<StudyIssue> issues_;
 };
 
 }  // namespace
 
-std::vector<StudyIssue> check_study(const Study& study, StudyCheckPurpose purpose) { return Checker(study, purpose).run(); }
+std::vector<StudyIssue> check_study(const Study& study, StudyCheckPurpose) { return Checker(study).run(); }
 
 bool has_errors(const std::vector<StudyIssue>& issues) {
   return std::any_of(issues.begin(), issues.end(), [](const StudyIssue& i) { return i.error; });

@@ -15,8 +15,8 @@ struct StudyIssue {
   std::string message;  ///< what is wrong and which rule (e.g. "… (check 1)")
 };
 
-/// What the checks are for: a check reports a method that cannot run yet (U-Human before
-/// issue 6) as a warning, a run refuses it.
+/// What the checks are for. Since every method kind runs (U-Human since issue 6) no check
+/// differs between the two; the purpose stays in the interface for the next one that does.
 enum class StudyCheckPurpose { Check, Run };
 
 /// Checks 1–3 and 5, the automatic methods' minimum budgets, and whether every method can run.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -33,8 +34,13 @@ std::optional<double> parse_number(const std::string& s) {
 }
 
 std::optional<uint64_t> parse_seed(const std::string& s) {
-  if (s.empty() || s.size() > 20 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
-  return std::stoull(s);
+  // digits only, and within 64 bits: stoull threw out_of_range on 20 digits above 2^64 (found by
+  // fuzz/runs_csv_fuzzer)
+  if (s.empty() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
+  uint64_t v = 0;
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (error != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
 }
 
 std::optional<int> parse_positive(const std::string& s, int lo = 1) {

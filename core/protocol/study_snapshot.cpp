@@ -63,7 +63,7 @@ std::string snapshot_json(const StudySnapshot& s) {
 
 Expected<StudySnapshot> parse_snapshot(const std::string& text, const std::string& source) {
   const json j = parse_json_or_discarded(text);
-  if (j.is_discarded() || !j.is_object() || j.value("format", "") != kStudySnapshotFormat)
+  if (j.is_discarded() || !j.is_object() || json_value_or(j, "format", "") != kStudySnapshotFormat)
     return Error{source + ": not a study run (expected a JSON object of format " + std::string(kStudySnapshotFormat) + ")"};
   StudySnapshot s;
   try {

@@ -22,4 +22,22 @@ Expected<nlohmann::json> parse_json_document(std::string_view text, const std::s
 /// discarded value (`is_discarded()`) on any failure, deep nesting included.
 nlohmann::json parse_json_or_discarded(std::string_view text);
 
+/// `j[key]` when `j` is an object with a value of T's kind there, otherwise `fallback`. Unlike
+/// nlohmann's value(), never throws on a value of another kind ({"designer": 5} was an uncaught
+/// type_error, found by fuzz/design_file_fuzzer).
+template <class T>
+T json_value_or(const nlohmann::json& j, const char* key, const T& fallback) {
+  if (!j.is_object()) return fallback;
+  const auto it = j.find(key);
+  if (it == j.end()) return fallback;
+  try {
+    return it->template get<T>();
+  } catch (const nlohmann::json::exception&) {
+    return fallback;
+  }
+}
+inline std::string json_value_or(const nlohmann::json& j, const char* key, const char* fallback) {
+  return json_value_or(j, key, std::string(fallback));
+}
+
 }  // namespace automode

@@ -252,7 +252,7 @@ int generate_mix(const MixGenerateOptions& o) {
     const int quota = per_ledger + (l == 0 ? o.designed % ledgers : 0);
     const auto candidates = read_ledger(o.ledgers[l]);
     const nlohmann::json settings = design_settings(o.ledgers[l]);
-    const std::string task = settings.value("task", "?");
+    const std::string task = json_value_or(settings, "task", "?");
     int count = 0, lowest = 0, highest = 0;
     const int first_id = next;
     for (const auto& c : candidates) {

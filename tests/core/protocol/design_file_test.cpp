@@ -72,6 +72,24 @@ TEST(DesignFile, FsmFileDesignJsonAndText) {
   EXPECT_EQ(f->text.rfind("weights:0.5 0.5", 0), 0u);
 }
 
+// found by fuzz/design_file_fuzzer: nlohmann's value() threw type_error on a field of another kind
+TEST(DesignFile, FieldsOfTheWrongKindDoNotThrow) {
+  const std::string submit = "{\"type\":\"submit\",\"t\":\"late\",\"fsm\":\"" + std::string(kF4Fsm) + "\",\"over_budget\":1}\n";
+  auto session = parse_design_file(
+      "{\"type\":\"start\",\"format\":\"automode-studio-session/1\",\"task\":7,\"designer\":5,\"budget_s\":\"x\"}\n" + submit,
+      "s.jsonl");
+  ASSERT_TRUE(session.ok()) << session.error().message;
+  EXPECT_EQ(session->text, kCanonical);
+  EXPECT_EQ(session->designer, "");
+  EXPECT_FALSE(session->over_budget);
+  auto wrong_format = parse_design_file("{\"type\":\"start\",\"format\":1}\n" + submit, "s.jsonl");
+  ASSERT_FALSE(wrong_format.ok());
+  EXPECT_NE(wrong_format.error().message.find("s.jsonl:1: not a C-Human session record"), std::string::npos);
+  auto design = parse_design_file("{\"format\": [1], \"best\": 3}", "design.json");
+  ASSERT_FALSE(design.ok());
+  EXPECT_EQ(design.error().message.rfind("design.json: ", 0), 0u);
+}
+
 TEST(DesignFile, BadInputNamesThePath) {
   auto f = load_design_file("/nonexistent/c-human-sca.jsonl");
   ASSERT_FALSE(f);

@@ -113,6 +113,13 @@ TEST(StudyRecord, CorruptRowsAreErrorsNamingTheLine) {
   bad = parse_runs_csv("a,b\n", "runs.csv");
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().message.rfind("runs.csv:1: not a runs.csv", 0), 0u);
+  // found by fuzz/runs_csv_fuzzer: a 20-digit seed above 2^64 was an uncaught out_of_range
+  bad = parse_runs_csv(h + "1,sca,simulation,V,1,99999999999999999999,1,-1,,0123456789abcdef,v\n", "runs.csv");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("runs.csv:2: seed"), std::string::npos) << bad.error().message;
+  auto max = parse_runs_csv(h + "1,sca,simulation,V,1,18446744073709551615,1,-1,,0123456789abcdef,v\n", "runs.csv");
+  ASSERT_TRUE(max) << max.error().message;
+  EXPECT_EQ(max->front().seed, 18446744073709551615ull);
 }
 
 TEST(StudyRecord, ScheduleRoundTrip) {

@@ -68,5 +68,14 @@ TEST(JsonDocument, OrDiscardedRefusesWhatTheDocumentParserRefuses) {
   EXPECT_EQ(parse_json_or_discarded("{\"a\": [1]}")["a"][0], 1);
 }
 
+TEST(JsonDocument, ValueOrFallsBackOnAFieldOfAnotherKind) {
+  const nlohmann::json j = nlohmann::json::parse(R"({"name": 5, "on": true, "n": 3})");
+  EXPECT_EQ(json_value_or(j, "name", "none"), "none");  // nlohmann's value() throws type_error here
+  EXPECT_EQ(json_value_or(j, "missing", "none"), "none");
+  EXPECT_TRUE(json_value_or(j, "on", false));
+  EXPECT_EQ(json_value_or(j, "n", 0), 3);
+  EXPECT_EQ(json_value_or(nlohmann::json::array(), "n", 0), 0);
+}
+
 }  // namespace
 }  // namespace automode
