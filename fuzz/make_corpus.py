@@ -41,7 +41,11 @@ def cli(*args):
 
 
 def main():
-    shutil.rmtree(OUT, ignore_errors=True)
+    # inputs that once broke a reader (crash-*) stay; the rest is made again
+    for d, _, files in os.walk(OUT):
+        for f in files:
+            if not f.startswith("crash-"):
+                os.remove(os.path.join(d, f))
     for name, fsm in FSMS.items():
         put("fsm_string", name, fsm)
     for f in sorted(os.listdir(os.path.join(ROOT, "resources", "tasks"))):

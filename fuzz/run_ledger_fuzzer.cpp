@@ -6,7 +6,9 @@ using namespace automode;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text = fuzz::as_text(data, size);
-  auto ledger = parse_ledger(text, "evaluations.csv");
+  // verified against a chain start, and read for its seeds only, as the study runner does
+  (void)parse_ledger(text, "evaluations.csv", std::string("0000000000000000"));
+  auto ledger = parse_ledger(text, "evaluations.csv", std::nullopt);
   if (!ledger) {
     fuzz::require_bounded_message(ledger.error().message);
   } else {

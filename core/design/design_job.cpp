@@ -18,9 +18,11 @@
 #include "core/design/run_ledger.h"
 #include "core/design/vanilla.h"
 #include "core/util/file_write.h"
+#include "core/util/fnv1a.h"
 #include "core/util/json_document.h"
 #include "core/util/number_format.h"
 #include "core/util/text_file.h"
+#include "core/version.h"
 
 namespace automode {
 
@@ -41,6 +43,17 @@ nlohmann::json settings_json(const DesignSettings& s) {
                        {"elitist", s.elitist}, {"uniform_mutation", s.uniform_mutation}}}};
 }
 
+// the start of the ledger's check chain: the settings, canonically, so a ledger resumed under
+// edited settings is found at its first row
+std::string chain_start(const DesignSettings& s) { return fnv1a64_hex(settings_json(s).dump()); }
+
+// design.json's own check: over its content without it and the settings it was made under
+// (tamper evidence, issue 14 F6). Not over the ledger's rows, which hold wall times: a resumed
+// design's design.json stays byte-identical to an uninterrupted one's.
+std::string design_check(nlohmann::json design, const DesignSettings& s) {
+  design.erase("check");
+  return fnv1a64_hex(design.dump() + "," + chain_start(s));
+}
 
 // one JSON object per line, flushed at once so the log is readable while the design runs
 class LogWriter final : public DesignObserver {
@@ -206,7 +219,22 @@ Expected<DesignJob> DesignJob::resume(const std::string& dir) {
   }
   auto ok = check_design_settings(s);
   if (!ok) return Error{path + ": " + ok.error().message};
-  return DesignJob(dir, s);
+  if (s.version != kAutomodeVersion)
+    return Error{path + ": the design was started by automode " + s.version + ", this is " + kAutomodeVersion +
+                 ": resumed, it would mix the runs of two engines; resume it with automode " + s.version +
+                 " or start the design again"};
+  DesignJob job(dir, s);
+  if (job.finished()) {
+    // a finished design: design.json must be the one these settings led to
+    const std::string result_path = dir + "/design.json";
+    auto result_text = read_text_file(result_path);
+    if (!result_text) return result_text.error();
+    const nlohmann::json result = parse_json_or_discarded(*result_text);
+    if (!result.is_object() || json_value_or(result, "check", "") != design_check(result, s))
+      return Error{result_path + ": not the result of this directory's settings (edited, or copied from another "
+                                 "design); delete it and resume to write it again from the ledger"};
+  }
+  return job;
 }
 
 bool DesignJob::finished() const {
@@ -219,7 +247,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
   std::filesystem::path dir_path(dir_);
   if (dir_path.filename().empty()) dir_path = dir_path.parent_path();  // "runs/x/"
   const std::string design_id = dir_path.filename().string();
-  auto ledger = LedgerEvaluator::open(dir_ + "/evaluations.csv", simulator, design_id, s.method, s.version);
+  auto ledger = LedgerEvaluator::open(dir_ + "/evaluations.csv", simulator, design_id, s.method, s.version, chain_start(s));
   if (!ledger) return ledger.error();
   // the log is regenerated from the start: the replay reproduces it line for line
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> log_file(std::fopen((dir_ + "/log.jsonl").c_str(), "wb"), std::fclose);
@@ -288,6 +316,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
   out["stop_reason"] = result.stop_reason;
   out["best"] = best;
   out["direction"] = maximise ? "max" : "min";
+  out["check"] = design_check(out, s);
   auto w = write_file_atomically(dir_ + "/design.json", out.dump(2) + "\n");
   if (!w) return w.error();
   return result;

@@ -11,6 +11,7 @@
 #include "core/random/random_stream.h"
 #include "core/util/fnv1a.h"
 #include "core/util/number_format.h"
+#include "core/util/text_file.h"
 
 namespace automode {
 
@@ -102,32 +103,13 @@ std::vector<ScheduledRun> build_schedule(const Study& study) {
 }
 
 Expected<std::set<uint64_t>> read_ledger_seeds(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot read the design's run ledger"};
-  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto text = read_text_file(path, path + ": cannot read the design's run ledger");
+  if (!text) return text.error();
+  // the seeds only: the design job verifies the rows' checks when it resumes
+  auto ledger = parse_ledger(*text, path, std::nullopt);
+  if (!ledger) return ledger.error();
   std::set<uint64_t> seeds;
-  size_t pos = 0;
-  int line_no = 0;
-  while (pos < content.size()) {
-    const size_t nl = content.find('\n', pos);
-    if (nl == std::string::npos) break;  // a torn last line: not a run
-    const std::string line = content.substr(pos, nl - pos);
-    pos = nl + 1;
-    if (++line_no == 1) {
-      if (line != kLedgerHeader) return Error{path + ":1: not a run ledger (expected the header " + std::string(kLedgerHeader) + ")"};
-      continue;
-    }
-    // the seed is the 9th field; the fields before it hold no commas or quotes
-    size_t start = 0;
-    for (int f = 0; f < 8 && start != std::string::npos; ++f) {
-      start = line.find(',', start);
-      if (start != std::string::npos) ++start;
-    }
-    const size_t end = start == std::string::npos ? start : line.find(',', start);
-    auto seed = start == std::string::npos || end == std::string::npos ? std::nullopt : parse_integral(line.substr(start, end - start));
-    if (!seed) return Error{path + ":" + std::to_string(line_no) + ": corrupted ledger row: no seed in the 9th field"};
-    seeds.insert(static_cast<uint64_t>(*seed));
-  }
+  for (const auto& [key, outcomes] : ledger->runs) seeds.insert(key.second);
   return seeds;
 }
 

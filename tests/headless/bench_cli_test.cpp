@@ -203,11 +203,12 @@ TEST(BenchMix, GeneratorTakesChocolatesFirstSamplesAndItsLateCandidates) {
   const auto ledger = lines_of(slurp(design + "/evaluations.csv"));
   for (size_t k = 1; k < ledger.size(); ++k) {
     std::vector<std::string> f;
-    // the design is the last column, quoted; the columns before it hold no comma
-    const size_t quote = ledger[k].rfind(",\"");
-    std::stringstream s(ledger[k].substr(0, quote));
+    // the design is the quoted column before the row's check; the columns before it hold no comma
+    const std::string row = ledger[k].substr(0, ledger[k].rfind(','));
+    const size_t quote = row.rfind(",\"");
+    std::stringstream s(row.substr(0, quote));
     for (std::string x; std::getline(s, x, ',');) f.push_back(x);
-    const std::string fsm = ledger[k].substr(quote + 2, ledger[k].size() - quote - 3);
+    const std::string fsm = row.substr(quote + 2, row.size() - quote - 3);
     if (f[3] == "1") first_iteration[std::stol(f[7])] = fsm;
     last_iteration[fsm] = std::max(last_iteration[fsm], std::stoi(f[3]));
   }

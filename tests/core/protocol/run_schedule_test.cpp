@@ -137,8 +137,9 @@ TEST(RunSchedule, Check6FindsAClashInALedger) {
   {
     std::ofstream out(path);
     out << kLedgerHeader << "\n";
-    out << "1,d,chocolate,1,race,1,1,1,12345,0.5,-0.5,,3,v,1,\"--nstates 1 --s0 0\"\n";
-    out << "2,d,chocolate,1,race,1,2,1," << schedule[4].seed << ",0.5,-0.5,,3,v,1,\"--nstates 1 --s0 0\"\n";
+    // the checks are not verified when only the seeds are read
+    out << "1,d,chocolate,1,race,1,1,1,12345,0.5,-0.5,,3,v,1,\"--nstates 1 --s0 0\",0000000000000000\n";
+    out << "2,d,chocolate,1,race,1,2,1," << schedule[4].seed << ",0.5,-0.5,,3,v,1,\"--nstates 1 --s0 0\",0000000000000000\n";
     out << "3,d,chocolate,1,race,1,3,1,777";  // torn
   }
   auto seeds = read_ledger_seeds(path);
