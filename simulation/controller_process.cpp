@@ -74,13 +74,19 @@ ControllerProcess::ControllerProcess(const ExternalController& spec, int robots,
 
 ControllerProcess::~ControllerProcess() {
   ::close(fd_);  // the host sees end of file, destroys its controllers and exits
+  // the host leads its own process group: processes a controller forked end with its evaluation
+  // (issue 14, F8); one that called setsid() has left the group and is beyond reach
+  struct GroupEnd {
+    int group;
+    ~GroupEnd() { ::kill(-group, SIGKILL); }
+  } group_end{pid_};
   if (reaped_) return;
   int status = 0;
   for (int k = 0; k < 50; ++k) {
     if (::waitpid(pid_, &status, WNOHANG) != 0) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(k < 10 ? 1 : 10));
   }
-  ::kill(pid_, SIGKILL);  // a destructor stuck in user code
+  ::kill(-pid_, SIGKILL);  // a destructor stuck in user code, and whatever it forked
   ::waitpid(pid_, &status, 0);
 }
 
@@ -106,8 +112,13 @@ Expected<std::unique_ptr<ControllerProcess>> ControllerProcess::start(const Exte
   posix_spawn_file_actions_adddup2(&actions, child, wire::kHostFd);
   std::string arg0 = host;
   char* argv[] = {arg0.data(), nullptr};
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);  // a group of its own, ended with the evaluation
   pid_t pid = 0;
-  const int rc = ::posix_spawn(&pid, host.c_str(), &actions, nullptr, argv, environ);
+  const int rc = ::posix_spawn(&pid, host.c_str(), &actions, &attributes, argv, environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   ::close(child);
   if (rc != 0) {
@@ -165,7 +176,7 @@ Expected<std::vector<unsigned char>> ControllerProcess::call(uint32_t op, const 
   }
   if (got == ReadResult::Timeout) {
     dead_ = true;
-    ::kill(pid_, SIGKILL);
+    ::kill(-pid_, SIGKILL);
     return Error{where + ": " + what + " took longer than " + seconds_text(timeout_s) +
                  " (an endless loop?); the controller was stopped"};
   }

@@ -292,6 +292,21 @@ class Runner {
         return Error{runs_path + ":" + std::to_string(i + 2) + ": order " + std::to_string(e.order) +
                      " does not match schedule.csv: the record belongs to another schedule"};
       if (!done.insert(e.order).second) return Error{runs_path + ":" + std::to_string(i + 2) + ": order " + std::to_string(e.order) + " is recorded twice"};
+      // runs.csv is written in schedule order: what a kill leaves is a prefix (issue 14, F7)
+      const std::string where = runs_path + ":" + std::to_string(i + 2) + ": ";
+      if (i >= simulated.size() || simulated[i]->order != e.order)
+        return Error{where + "order " + std::to_string(e.order) + " where the schedule has order " +
+                     (i < simulated.size() ? std::to_string(simulated[i]->order) : std::string("none")) +
+                     ": a row was removed, inserted or moved (runs.csv is written in schedule order); the study cannot "
+                     "be resumed from this directory"};
+      const auto design = rows.find({e.method, e.task});
+      if (design == rows.end() || design->second.design_hash != e.design_hash)
+        return Error{where + "design " + e.design_hash + " of " + e.method + " on " + e.task + " is not the study's (" +
+                     (design == rows.end() ? std::string("none") : design->second.design_hash) +
+                     " in designs.csv): rows of another design were mixed in"};
+      if (e.version != kAutomodeVersion)
+        return Error{where + "recorded by automode " + e.version + ", this is " + kAutomodeVersion +
+                     ": resumed, the study would mix the runs of two engines; resume it with automode " + e.version};
     }
     summary_.runs_before = static_cast<int>(done.size());
     std::vector<const ScheduledRun*> pending;

@@ -96,7 +96,7 @@ void register_design(CLI::App& app, Action& action) {
   auto a = std::make_shared<DesignArgs>();
   c->add_option("--method", a->method, "vanilla, chocolate or evostick")->check(CLI::IsMember({"vanilla", "chocolate", "evostick"}));
   c->add_option("--task", a->task, "task id or task file");
-  c->add_option("--budget", a->budget, "simulations to spend (the paper: 200000)");
+  c->add_option("--budget", a->budget, "simulations to spend (the paper: 200000)")->check(CLI::Range(1L, 100000000L));
   c->add_option("--seed", a->seed, "master seed of the design")->check(CLI::Range(1ULL, (1ULL << 31) - 1));
   c->add_option("--jobs", a->jobs, "worker threads (default: one per core)")->check(CLI::Range(1, 1024));
   c->add_option("--out", a->out, "output directory (must not exist; default design-METHOD-TASK-sSEED)");

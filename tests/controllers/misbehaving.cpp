@@ -1,7 +1,11 @@
 // One library per way of misbehaving, chosen at compile time by MISBEHAVE (tests/CMakeLists.txt).
 #include <automode/controller.h>
 
+#include <unistd.h>
+
 #include <csignal>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -22,6 +26,17 @@ class Misbehaving : public Controller {
     return {0.05, 0.2};
 #elif MISBEHAVE == 5
     throw std::runtime_error("boom");
+#elif MISBEHAVE == 6
+    // forks once a process that would outlive the run, and says where it is
+    static bool forked = false;
+    if (!forked) {
+      forked = true;
+      const pid_t child = ::fork();
+      if (child == 0) {
+        for (;;) ::pause();
+      }
+      if (const char* file = std::getenv("AUTOMODE_TEST_FORKED_PID_FILE")) std::ofstream(file) << child << "\n";
+    }
 #endif
     return {};
   }

@@ -68,5 +68,13 @@ TEST(HostileInputCli, AFineGridOnAHugeArenaIsRefusedBeforeItIsBuilt) {
   EXPECT_LT(seconds, 30.0) << "the grid was built";  // a hang guard, not a timing claim
 }
 
+// F10: --budget 0 said "expected --method, --task and --budget", as if it were missing
+TEST(HostileInputCli, ABudgetOfZeroIsNamedAsOutOfRange) {
+  const auto r = run_cli("design --method vanilla --task smoke --budget 0 --out " + ::testing::TempDir() + "hostile_budget0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--budget: Value 0 not in range 1 to 100000000"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(::testing::TempDir() + "hostile_budget0"));
+}
+
 }  // namespace
 }  // namespace automode

@@ -5,9 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <numbers>
+#include <thread>
 
 #include "simulation/evaluation.h"
 #include "simulation/pseudo_reality.h"
@@ -118,6 +125,35 @@ TEST(ControllerProcess, ACrashStopsTheRunAndNamesTheSeed) {
 
 TEST(ControllerProcess, AHangPastTheLimitIsStopped) {
   expect_failure(evaluate_run(aac(), external("controller_hang", 0.3), 42), "took longer than 0.3 s");
+}
+
+// a process that is gone, or a zombie waiting for its reaper
+bool gone(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string pid_text, name, state;
+  if (!(stat >> pid_text >> name >> state)) return true;
+  return state == "Z" || state == "X";
+}
+
+// issue 14 F8: a process a controller forked outlived its evaluation
+TEST(ControllerProcess, WhatAControllerForksEndsWithTheEvaluation) {
+  const std::string file = ::testing::TempDir() + "controller_forked_pid";
+  std::remove(file.c_str());
+  ::setenv("AUTOMODE_TEST_FORKED_PID_FILE", file.c_str(), 1);
+  auto r = evaluate_run(aac(), external("controller_forks"), 42);
+  ::unsetenv("AUTOMODE_TEST_FORKED_PID_FILE");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  pid_t child = 0;
+  ASSERT_TRUE(static_cast<bool>(std::ifstream(file) >> child)) << "the controller did not fork";
+  ASSERT_GT(child, 0);
+  // the kill is sent before evaluate_run returns; the kernel may take a moment to deliver it
+  bool ended = gone(child);
+  for (int k = 0; k < 200 && !ended; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ended = gone(child);
+  }
+  if (!ended) ::kill(child, SIGKILL);  // leave no process behind even when the test fails
+  EXPECT_TRUE(ended) << "pid " << child << " outlived the evaluation";
 }
 
 TEST(ControllerProcess, NanAndOutOfRangeSpeedsStopTheRun) {

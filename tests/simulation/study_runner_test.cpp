@@ -217,6 +217,41 @@ TEST_F(StudyRunnerTest, ARecordFromAnotherScheduleIsRefused) {
   EXPECT_EQ(r.error().message, dir + "/runs.csv:2: order 1 does not match schedule.csv: the record belongs to another schedule");
 }
 
+// issue 14 F7: a deleted row was re-run at the end, out of schedule order; rows of another
+// design of the same method and task were mixed in
+TEST_F(StudyRunnerTest, ARemovedRowOrAnotherDesignsRowIsRefusedAndNothingChanges) {
+  for (const std::string edit : {"remove", "design", "version"}) {
+    const std::string dir = base_ + "/out-edited-" + edit;
+    fs::remove_all(dir);
+    fs::copy(out_, dir, fs::copy_options::recursive);
+    auto records = parse_runs_csv(slurp(dir + "/runs.csv"), "runs.csv");
+    ASSERT_TRUE(records);
+    ASSERT_GT(records->size(), 4u);
+    if (edit == "remove") records->erase(records->begin() + 2);
+    if (edit == "design") (*records)[3].design_hash = "0123456789abcdef";
+    if (edit == "version") (*records)[3].version = "0.0.1";
+    std::string text = std::string(kRunsHeader) + "\n";
+    for (const RunRecord& r : *records) text += format_run_row(r) + "\n";
+    spit(dir + "/runs.csv", text);
+    auto before = tree(dir);
+    auto r = resume_study(dir, {});
+    ASSERT_FALSE(r) << edit;
+    const std::string& m = r.error().message;
+    if (edit == "remove") {
+      EXPECT_NE(m.find(dir + "/runs.csv:4: order 4 where the schedule has order 3"), std::string::npos) << m;
+    } else if (edit == "design") {
+      EXPECT_NE(m.find(dir + "/runs.csv:5: design 0123456789abcdef of"), std::string::npos) << m;
+    } else {
+      EXPECT_NE(m.find(dir + "/runs.csv:5: recorded by automode 0.0.1"), std::string::npos) << m;
+    }
+    // the record is left as it was (the log says that the study was continued and stopped)
+    auto after = tree(dir);
+    before.erase("log.jsonl");
+    after.erase("log.jsonl");
+    EXPECT_TRUE(after == before) << edit;
+  }
+}
+
 TEST_F(StudyRunnerTest, ReusedDesignsAreCopiedFromTheOtherStudy) {
   const std::string dir = base_ + "/reuse";
   fs::remove_all(dir);
