@@ -50,7 +50,7 @@ struct CsvTable {
 CsvTable read_table(const std::string& path) {
   CsvTable t;
   t.path = path;
-  std::istringstream in(read_file(path));
+  std::istringstream in{std::string(without_utf8_bom(read_file(path)))};
   std::string line;
   int number = 0;
   std::vector<std::string> fields;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/geometry/vec2.h"
+#include "core/util/csv.h"
 #include "core/util/number_format.h"
 
 namespace automode {
@@ -43,7 +44,7 @@ Expected<ResampledPoses> read_pose_log(std::string_view text, const std::string&
 
   // samples[k][robot] for sample index k = 0..T (t = k·h)
   std::vector<std::vector<Sample>> samples(T + 1, std::vector<Sample>(n));
-  std::istringstream in{std::string(text)};
+  std::istringstream in{std::string(without_utf8_bom(text))};
   std::string line;
   int line_no = 0;
   int col_t = -1, col_robot = -1, col_x = -1, col_y = -1, col_theta = -1;

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/fsm/fsm_validator.h"
+#include "core/util/message_text.h"
 #include "core/util/number_format.h"
 
 namespace automode {
@@ -88,7 +89,7 @@ class Reader {
   size_t size() const { return toks_.size(); }
 
   static std::string pos(size_t idx) { return std::to_string(idx + 1); }
-  std::string tok(size_t idx) const { return "token " + pos(idx) + " '" + toks_[idx] + "'"; }
+  std::string tok(size_t idx) const { return "token " + pos(idx) + " '" + message_excerpt(toks_[idx]) + "'"; }
 
   // the value after the flag at idx, consumed; nullopt at the end of the input
   std::optional<std::string_view> take_value(size_t idx) {
@@ -97,7 +98,7 @@ class Reader {
     return std::string_view(toks_[idx + 1]);
   }
   static std::string got(const std::optional<std::string_view>& v) {
-    return v ? "'" + std::string(*v) + "'" : std::string("end of input");
+    return v ? "'" + message_excerpt(*v) + "'" : std::string("end of input");
   }
 
   std::vector<size_t> find_all(size_t begin, size_t end, std::string_view text) const {
@@ -151,7 +152,7 @@ class Reader {
         return Error{tok(idx) + ": state index " + std::to_string(f->i) + " out of range, '--nstates " +
                      std::to_string(k_) + "' (token " + pos(nstates_at_) + ") allows " + range};
       if (state_pos_[f->i] != kNone)
-        return Error{tok(idx) + ": repeated (first '" + toks_[idx] + "' at token " + pos(state_pos_[f->i]) + ")"};
+        return Error{tok(idx) + ": repeated (first '" + message_excerpt(toks_[idx]) + "' at token " + pos(state_pos_[f->i]) + ")"};
       state_pos_[f->i] = idx;
     }
     for (int i = 0; i < k_; ++i)
@@ -393,7 +394,7 @@ class Reader {
       // an ignored flag takes its value along
       std::string ignored = "; ignored (lenient)";
       if (looks_like_flag(toks_[idx]) && idx + 1 < size() && !used_[idx + 1] && !looks_like_flag(toks_[idx + 1])) {
-        ignored = "; ignored with its value '" + toks_[idx + 1] + "' (lenient)";
+        ignored = "; ignored with its value '" + message_excerpt(toks_[idx + 1]) + "' (lenient)";
         used_[idx + 1] = true;
       }
       warnings_.push_back(message + ignored);

@@ -23,6 +23,7 @@
 #include "core/statistics/friedman.h"
 #include "core/statistics/friedman_replicates.h"
 #include "core/statistics/ranks.h"
+#include "core/util/csv.h"
 #include "core/util/json_document.h"
 #include "core/util/number_format.h"
 #include "core/util/text_file.h"
@@ -151,8 +152,9 @@ const BoxSummary* StudyAnalysis::box(const std::string& environment, const std::
   return nullptr;
 }
 
-Expected<std::vector<StudyRun>> parse_study_runs(const std::string& text, const std::string& source,
+Expected<std::vector<StudyRun>> parse_study_runs(const std::string& file_text, const std::string& source,
                                                  std::vector<std::string>* warnings) {
+  const std::string text(without_utf8_bom(file_text));
   std::vector<StudyRun> runs;
   std::vector<int> column(kColumns.size(), -1);
   size_t n_fields = 0;

@@ -90,6 +90,13 @@ TEST(TrackingImport, ArenaFrameLogScoresWithTheTasksObjective) {
   EXPECT_FALSE(r->metadata.has_value());
 }
 
+// issue 14 F9: a byte order mark before the header read as an unknown first column
+TEST(TrackingImport, AByteOrderMarkBeforeTheHeaderIsIgnored) {
+  auto r = import("\xEF\xBB\xBF" + make_log());
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->score, 12000);
+}
+
 TEST(TrackingImport, CameraFrameIsMappedByTheMetadataTransformBeforeResampling) {
   const std::string camera_log = make_log({}, kCamera.inverse());
   auto r = import(camera_log, tracking_metadata_json(metadata(kCamera)));

@@ -15,6 +15,15 @@ using namespace fsm_testing;
 
 TEST(FsmReaderErrors, EmptyString) { EXPECT_NE(read_error("  \n ").find("empty"), std::string::npos); }
 
+// issue 14 F9: control characters, binary bytes and huge tokens were echoed whole
+TEST(FsmReaderErrors, TokensInMessagesArePrintableAndShort) {
+  const std::string m = read_error("--nstates 1 --s0 \x01\xff");
+  EXPECT_NE(m.find("'\\x01\\xff'"), std::string::npos) << m;
+  const std::string big = read_error("--nstates 1 --s0 " + std::string(200000, '9'));
+  EXPECT_LT(big.size(), 300u);
+  EXPECT_NE(big.find("… (200000 bytes)"), std::string::npos) << big;
+}
+
 TEST(FsmReaderErrors, MissingNstates) {
   auto message = read_error("--s0 1");
   EXPECT_NE(message.find("missing '--nstates"), std::string::npos) << message;

@@ -128,6 +128,15 @@ TEST(StudyAnalysis, ReadsTheContractsColumns) {
   EXPECT_FALSE((*runs)[0].major_failure);
 }
 
+// issue 14 F9: a byte order mark (a spreadsheet's save) made the first column unknown
+TEST(StudyAnalysis, AByteOrderMarkBeforeTheHeaderIsIgnored) {
+  auto plain = parse_study_runs(kRuns, "runs.csv");
+  auto marked = parse_study_runs("\xEF\xBB\xBF" + std::string(kRuns), "runs.csv");
+  ASSERT_TRUE(marked.ok()) << marked.error().message;
+  ASSERT_EQ(marked->size(), plain->size());
+  EXPECT_EQ((*marked)[0].order, (*plain)[0].order);
+}
+
 TEST(StudyAnalysis, AnUnfinishedLastLineIsLeftOutWithAWarning) {
   // the runner ends every row with "\n"; a kill during the write leaves a row without one, even
   // one that would parse (its last field may be cut)
