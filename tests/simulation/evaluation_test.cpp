@@ -35,6 +35,34 @@ TEST(Evaluation, ScoresAndStateHashesDoNotDependOnThreads) {
   }
 }
 
+// issue 14 item 6: one determinism test across worker counts on every built-in task, against
+// state hashes recorded with engine 0.3.1 (the design model of 0.3.0: no run changed). The MPI
+// ranks give the same runs too: DesignMpi.* and `./studio test` compare a design on 3 ranks with
+// the threaded one byte for byte.
+TEST(Evaluation, EveryBuiltInTaskGivesItsGoldenStateHashesOnAnyNumberOfThreads) {
+  struct Golden {
+    const char* task;
+    uint64_t seed_1, seed_2;
+  };
+  // sca and aac seed 1 are also PseudoReality.DefaultPerturbationLeavesRunsBitIdentical's F4 goldens
+  const Golden golden[] = {
+      {"sca", 0xf4f245a5a01309f9ULL, 0xe901aa6145c32a06ULL},         {"lcn", 0x3e9eecae81818effULL, 0x4849df343ddd5d30ULL},
+      {"cfa", 0x6dcffd30d7ccd9cbULL, 0xd24deb0caa4d1dd5ULL},         {"spc", 0xcbbbb41ee73b701eULL, 0x32dac0d33c008bb3ULL},
+      {"aac", 0x841e00dcff067c17ULL, 0xfac7ce427b30646cULL},         {"aggregation", 0x537affa537f47de9ULL, 0x7b6d055785e8f7d3ULL},
+      {"foraging", 0xd2bfd54df9cdab3bULL, 0x29f634b919310ffbULL},    {"smoke", 0x4cba25702ee3d6deULL, 0x9a5603db8e384bb4ULL},
+  };
+  const Design d = f4();
+  for (const Golden& g : golden) {
+    const World world(testing::builtin(g.task));
+    for (int jobs : {1, 2, 8}) {
+      auto runs = evaluate_seeds(world, d, {1, 2}, jobs);
+      ASSERT_TRUE(runs[0].ok() && runs[1].ok()) << g.task;
+      EXPECT_EQ(runs[0]->state_hash, g.seed_1) << g.task << " seed 1, " << jobs << " threads: 0x" << std::hex << runs[0]->state_hash;
+      EXPECT_EQ(runs[1]->state_hash, g.seed_2) << g.task << " seed 2, " << jobs << " threads: 0x" << std::hex << runs[1]->state_hash;
+    }
+  }
+}
+
 TEST(Evaluation, DifferentSeedsGiveDifferentRuns) {
   const World world(testing::builtin("aac"));
   const Design d = f4();
