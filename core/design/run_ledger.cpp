@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -129,7 +131,9 @@ LedgerEvaluator::LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::stri
       replay_(std::move(content.runs)),
       rows_(content.rows),  // the run column goes on counting after a resume
       check_(std::move(content.last_check)),
-      last_sync_(std::chrono::steady_clock::now()) {}
+      last_sync_(std::chrono::steady_clock::now()) {
+  if (const char* at = std::getenv(kKillAtRowVariable)) kill_at_row_ = parse_integral(at).value_or(0);
+}
 
 LedgerEvaluator::~LedgerEvaluator() {
   std::fflush(file_);
@@ -149,6 +153,10 @@ void LedgerEvaluator::append(const RunRequest& r, const RunOutcome& o) {
   check_ = ledger_check(check_, row);
   row.append(1, ',').append(check_).append(1, '\n');
   std::fwrite(row.data(), 1, row.size(), file_);
+  if (kill_at_row_ > 0 && rows_ == kill_at_row_) {
+    std::fflush(file_);
+    ::kill(::getpid(), SIGKILL);  // as kill -9 from outside: no destructor runs, runs in flight are lost
+  }
 }
 
 std::vector<RunOutcome> LedgerEvaluator::run(std::span<const RunRequest> batch, const RunDone& on_done) {

@@ -47,6 +47,11 @@ struct LedgerContent {
 Expected<LedgerContent> parse_ledger(std::string_view content, const std::string& path,
                                      std::optional<std::string> chain_start);
 
+/// Fault injection for the kill -9 tests: with this environment variable set to N, the process
+/// sends itself SIGKILL right after the ledger's row N is written, a kill at a known moment
+/// instead of a sleep and a race (tests/headless/design_cli_test.cpp, study_cli_test.cpp).
+inline constexpr const char* kKillAtRowVariable = "AUTOMODE_TEST_KILL_AT_LEDGER_ROW";
+
 class LedgerEvaluator : public RunEvaluator {
  public:
   /// Opens (or creates) the ledger at `path`; existing complete rows become the replay cache. A
@@ -82,6 +87,7 @@ class LedgerEvaluator : public RunEvaluator {
   Replay replay_;  ///< rows of the interrupted session not yet consumed, per (design, seed)
   long runs_ = 0, replayed_ = 0, rows_ = 0;
   std::string check_;  ///< the chain's last value
+  long kill_at_row_ = 0;  ///< kKillAtRowVariable: the process kills itself after writing this row
   double simulated_ms_ = 0;
   std::chrono::steady_clock::time_point last_sync_;
 };

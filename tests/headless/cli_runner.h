@@ -23,11 +23,13 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// `args` is appended to the binary path as shell words (quote FSM strings with '…').
-inline CliResult run_cli(const std::string& args) {
+/// `args` is appended to the binary path as shell words (quote FSM strings with '…'); `env`
+/// ("NAME=value …") is set for the command alone. exit_code is −1 when a signal ended it.
+inline CliResult run_cli(const std::string& args, const std::string& env = "") {
   static int counter = 0;
   const std::string base = ::testing::TempDir() + "cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const std::string cmd = std::string(AUTOMODE_BIN_DIR) + "/automode " + args + " >" + base + ".out 2>" + base + ".err";
+  const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(AUTOMODE_BIN_DIR) + "/automode " + args + " >" + base +
+                          ".out 2>" + base + ".err";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

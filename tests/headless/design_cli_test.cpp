@@ -54,17 +54,13 @@ TEST(DesignCli, KillNineThenResumeGivesTheUninterruptedResult) {
   const std::string whole = dir("whole"), killed = dir("killed");
   auto a = run_cli("design --method chocolate --task smoke --budget 3000 --seed 9 --quiet --out " + whole);
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  // start in the background, kill -9 once the ledger has some rows
-  const std::string cmd = std::string(AUTOMODE_BIN_DIR) + "/automode design --method chocolate --task smoke --budget 3000 --seed 9 --quiet --out " +
-                          killed + " >/dev/null 2>&1 & echo $! > " + killed + ".pid";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  for (int i = 0; i < 400; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    const std::string l = slurp(killed + "/evaluations.csv");
-    if (std::count(l.begin(), l.end(), '\n') > 300) break;
-  }
-  ASSERT_EQ(std::system(("kill -9 $(cat " + killed + ".pid) 2>/dev/null; sleep 0.2").c_str()), 0);
-  EXPECT_FALSE(std::filesystem::exists(killed + "/design.json")) << "killed too late: raise the budget";
+  // killed with SIGKILL right after the ledger's row 300 is written: a known moment, no race
+  const auto k = run_cli("design --method chocolate --task smoke --budget 3000 --seed 9 --jobs 2 --quiet --out " + killed,
+                         "AUTOMODE_TEST_KILL_AT_LEDGER_ROW=300");
+  EXPECT_TRUE(k.exit_code == -1 || k.exit_code == 128 + 9) << "not killed: " << k.exit_code << " " << k.err;
+  EXPECT_FALSE(std::filesystem::exists(killed + "/design.json"));
+  const std::string l = slurp(killed + "/evaluations.csv");
+  EXPECT_EQ(std::count(l.begin(), l.end(), '\n'), 1 + 300);
   auto r = run_cli("design --resume " + killed + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(whole + "/design.json"), slurp(killed + "/design.json"));

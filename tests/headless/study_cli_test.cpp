@@ -75,15 +75,10 @@ TEST(StudyCli, KillNineInTheDesignPhaseThenResumeGivesTheUninterruptedRecord) {
   EXPECT_EQ(lines(slurp(d + "/whole/designs.csv")), 1 + 3);
 
   const std::string killed = d + "/killed";
-  const std::string cmd = std::string(AUTOMODE_BIN_DIR) + "/automode study run " + file + " --out " + killed +
-                          " --jobs 2 --quiet >/dev/null 2>&1 & echo $! > " + d + "/pid";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  for (int i = 0; i < 1000; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (lines(slurp(killed + "/designs/chocolate-smoke/evaluations.csv")) > 300) break;
-  }
-  ASSERT_EQ(std::system(("kill -9 $(cat " + d + "/pid) 2>/dev/null; sleep 0.2").c_str()), 0);
-  ASSERT_FALSE(fs::exists(killed + "/designs/chocolate-smoke/design.json")) << "killed too late: raise the budget";
+  // killed with SIGKILL right after row 300 of the first design's ledger: a known moment in the design phase
+  const auto k = run_cli("study run " + file + " --out " + killed + " --jobs 2 --quiet", "AUTOMODE_TEST_KILL_AT_LEDGER_ROW=300");
+  EXPECT_TRUE(k.exit_code == -1 || k.exit_code == 128 + 9) << "not killed: " << k.exit_code << " " << k.err;
+  ASSERT_FALSE(fs::exists(killed + "/designs/chocolate-smoke/design.json"));
   EXPECT_FALSE(fs::exists(killed + "/runs.csv"));
   auto resumed = run_cli("study run --resume " + killed + " --jobs 1");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
