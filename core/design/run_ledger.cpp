@@ -62,8 +62,7 @@ Expected<LedgerContent> parse_ledger(std::string_view content, const std::string
     } else {
       if (!split_csv_line(line, f) || f.size() != 17) return Error{where + ": corrupted ledger row: expected 17 fields"};
       // the check is the last field and holds no comma: the row before it ends at the last comma
-      const std::string expected = ledger_check(out.last_check, std::string_view(line).substr(0, line.rfind(',')));
-      if (chain_start && f[16] != expected)
+      if (chain_start && f[16] != ledger_check(out.last_check, std::string_view(line).substr(0, line.rfind(','))))
         return Error{where + ": the row's check does not follow from the rows before it and settings.json: a row was "
                              "edited, inserted or removed, or settings.json was changed; the design cannot be resumed "
                              "from this directory"};

@@ -154,7 +154,7 @@ const BoxSummary* StudyAnalysis::box(const std::string& environment, const std::
 
 Expected<std::vector<StudyRun>> parse_study_runs(const std::string& file_text, const std::string& source,
                                                  std::vector<std::string>* warnings) {
-  const std::string text(without_utf8_bom(file_text));
+  const std::string_view text = without_utf8_bom(file_text);
   std::vector<StudyRun> runs;
   std::vector<int> column(kColumns.size(), -1);
   size_t n_fields = 0;
@@ -165,7 +165,7 @@ Expected<std::vector<StudyRun>> parse_study_runs(const std::string& file_text, c
     size_t end = text.find('\n', pos);
     const bool terminated = end != std::string::npos;
     if (!terminated) end = text.size();
-    std::string line = text.substr(pos, end - pos);
+    std::string line(text.substr(pos, end - pos));
     pos = end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
