@@ -11,7 +11,7 @@
 
 #include "app/design_trace.h"
 #include "app/rate_estimator.h"
-#include "core/design/design_job.h"
+#include "experiments/design/design_job.h"
 
 class QComboBox;
 class QLabel;

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cancellable_evaluator.h"
-#include "core/design/evostick.h"
 #include "core/util/json_document.h"
 #include "core/util/text_file.h"
+#include "experiments/records/design_file.h"
 #include "simulation/evaluation.h"
 #include "simulation/run_evaluator_threads.h"
 #include "tasks/task_file.h"
@@ -19,25 +19,11 @@ constexpr auto kProgressInterval = std::chrono::milliseconds(50);  // ≤ 20 sig
 }  // namespace
 
 Expected<std::pair<std::string, double>> read_design_result(const std::string& path) {
-  const auto text = read_text_file(path);
-  if (!text) return text.error();
-  const auto j = parse_json_or_discarded(*text);
-  if (j.is_discarded() || !j.is_object() || !j.contains("best") || !j["best"].is_object())
-    return Error{path + ": not a design result: expected an object with \"best\""};
-  const auto& best = j["best"];
-  if (!best.contains("mean_cost") || !best["mean_cost"].is_number())
-    return Error{path + ": best: expected a number \"mean_cost\""};
-  const double cost = best["mean_cost"].get<double>();
-  if (best.contains("fsm") && best["fsm"].is_string()) return std::make_pair(best["fsm"].get<std::string>(), cost);
-  if (best.contains("weights") && best["weights"].is_array() && best["weights"].size() == kEvoWeights) {
-    EvoWeights w{};
-    for (int k = 0; k < kEvoWeights; ++k) {
-      if (!best["weights"][k].is_number()) return Error{path + ": best.weights: expected numbers"};
-      w[k] = best["weights"][k].get<double>();
-    }
-    return std::make_pair(weights_design(w), cost);
-  }
-  return Error{path + ": best: expected \"fsm\" or 50 \"weights\""};
+  auto file = load_design_file(path);  // the one design.json reader
+  if (!file) return file.error();
+  if (file->kind != "design") return Error{path + ": not a design result: expected a design.json"};
+  if (!file->has_mean_cost) return Error{path + ": best: expected a number \"mean_cost\""};
+  return std::make_pair(file->text, file->mean_cost);
 }
 
 Expected<DesignBudgetUse> read_design_budget_use(const std::string& path) {

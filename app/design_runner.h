@@ -10,7 +10,7 @@
 #include <memory>
 #include <thread>
 
-#include "core/design/design_job.h"
+#include "experiments/design/design_job.h"
 
 namespace automode::studio {
 

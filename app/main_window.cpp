@@ -31,7 +31,7 @@
 #include "app/protocol_panel.h"
 #include "app/seed_test_result.h"
 #include "app/session_panel.h"
-#include "app/session_record.h"
+#include "experiments/records/session_record.h"
 #include "app/task_panel.h"
 #include "app/test_panel.h"
 #include "app/live_link.h"

@@ -22,8 +22,8 @@
 #include <QUrl>
 #include <QVBoxLayout>
 
-#include "core/protocol/run_schedule.h"
-#include "core/protocol/study_analysis.h"
+#include "experiments/study/run_schedule.h"
+#include "experiments/analysis/study_analysis.h"
 #include "simulation/evaluation.h"
 #include "views/study_report.h"
 
@@ -262,7 +262,7 @@ bool ProtocolPanel::openStudy(const QString& path, QString* error) {
     if (error) *error = tr("A study is running: cancel it first");
     return false;
   }
-  StudyLoad load = load_study(path.toStdString(), StudyCheckPurpose::Check);
+  StudyLoad load = load_study(path.toStdString());
   if (!load.ok()) {
     if (error) *error = q(load.first_error());
     return false;

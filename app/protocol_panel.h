@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "app/study_job_runner.h"
-#include "simulation/study_loader.h"
+#include "experiments/study/study_loader.h"
 
 class QLabel;
 class QLineEdit;

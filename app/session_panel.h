@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "app/seed_test_result.h"
-#include "app/session_record.h"
+#include "experiments/records/session_record.h"
 
 class QLabel;
 class QLineEdit;

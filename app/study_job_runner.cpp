@@ -91,7 +91,7 @@ bool StudyJobRunner::launch(QString study_file, QString dir, int jobs, long max_
       if (study_file.isEmpty()) {
         r = resume_study(dir.toStdString(), o);
       } else {
-        StudyLoad load = load_study(study_file.toStdString(), StudyCheckPurpose::Run);
+        StudyLoad load = load_study(study_file.toStdString());
         if (!load.ok()) {
           end([this, m = QString::fromStdString(load.first_error())] { emit failed(m); });
           return;

@@ -1,5 +1,5 @@
 #pragma once
-/// Runs a study (simulation/study_runner.h, the engine of `automode study run`) on a worker thread
+/// Runs a study (experiments/study/study_runner.h, the engine of `automode study run`) on a worker thread
 /// so the window stays live: a new study from its file into an output directory, or the resume of
 /// an output directory. Progress, the end, a failure arrive as signals on the runner's thread;
 /// cancel() stops after the runs in flight and leaves the directory resumable.
@@ -10,7 +10,7 @@
 #include <memory>
 #include <thread>
 
-#include "simulation/study_runner.h"
+#include "experiments/study/study_runner.h"
 
 namespace automode::studio {
 

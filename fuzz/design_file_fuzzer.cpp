@@ -1,6 +1,6 @@
 // Design files a study or `evaluate --design` reads: .fsm files, C-Human session records (.jsonl),
 // design.json and plain FSM text. The first byte picks which, the rest is the content.
-#include "core/protocol/design_file.h"
+#include "experiments/records/design_file.h"
 #include "fuzz/fuzz_input.h"
 
 using namespace automode;

@@ -69,6 +69,12 @@ def main():
     put("design_file", "fsm-file", b"\x00" + json.dumps(fsm_file).encode())
     put("design_file", "session", b"\x01" + read("resources/studies/designs/c-human-aac.jsonl", 12))
     put("design_file", "text", b"\x03" + F4.encode())
+    put("fsm_file", "fig2", json.dumps(fsm_file))
+    put("fsm_file", "no-layout", json.dumps({"format": "automode-studio-fsm/1", "fsm": F4}))
+    put("fsm_file", "text", F4 + "\n")
+    for f in sorted(os.listdir(os.path.join(ROOT, "resources", "studies", "designs"))):
+        if f.endswith(".jsonl"):
+            put("session_record", f, read(f"resources/studies/designs/{f}"))
     cli("design", "--method", "vanilla", "--task", "smoke", "--budget", "300", "--seed", "1", "--quiet", "--out", tmp + "/design")
     put("design_file", "design-json", b"\x02" + read(tmp + "/design/design.json"))
     put("run_ledger", "vanilla-smoke", read(tmp + "/design/evaluations.csv", 40))

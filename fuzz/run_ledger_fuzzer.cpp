@@ -1,5 +1,5 @@
 // A design's run ledger (evaluations.csv), as --resume reads it.
-#include "core/design/run_ledger.h"
+#include "experiments/design/run_ledger.h"
 #include "fuzz/fuzz_input.h"
 
 using namespace automode;

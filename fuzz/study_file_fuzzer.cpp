@@ -1,5 +1,5 @@
 // Study files (protocol-and-analysis.md): parsed with no files around them.
-#include "core/protocol/study.h"
+#include "experiments/study/study.h"
 #include "fuzz/fuzz_input.h"
 
 using namespace automode;

@@ -1,5 +1,5 @@
 // A study directory's study.json (the runner's snapshot), as `study run --resume` reads it.
-#include "core/protocol/study_snapshot.h"
+#include "experiments/study/study_snapshot.h"
 #include "fuzz/fuzz_input.h"
 
 using namespace automode;

@@ -25,7 +25,7 @@ add_custom_command(
   DEPENDS ${BENCH_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding bench files")
 add_executable(automode ${CLI_SOURCES} ${EMBEDDED_BENCH_CPP})
-target_link_libraries(automode PRIVATE automode_simulation CLI11::CLI11 nlohmann_json::nlohmann_json MPI::MPI_CXX)
+target_link_libraries(automode PRIVATE automode_experiments CLI11::CLI11 nlohmann_json::nlohmann_json MPI::MPI_CXX)
 # automode_views: the study report's painters (study analyze renders them offscreen)
 if(TARGET automode_views)
   target_link_libraries(automode PRIVATE automode_views)

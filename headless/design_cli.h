@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/design/design_job.h"
+#include "experiments/design/design_job.h"
 
 namespace automode::cli {
 

@@ -1,13 +1,11 @@
 #include "headless/design_input.h"
 
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/design/run_request.h"
 #include "core/fsm/fsm_reader.h"
 #include "core/fsm/fsm_writer.h"
-#include "core/protocol/design_file.h"
-#include "core/util/json_document.h"
+#include "experiments/records/design_file.h"
 #include "core/util/number_format.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
@@ -79,8 +77,9 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
     out.text = std::string(kControllerPrefix) + in.controller;
     return out;
   }
-  if (!in.design_file.empty() && (in.design_file.ends_with(".jsonl") || in.design_file.ends_with(".fsm"))) {
-    // a C-Human session record (its submitted FSM) or a studio .fsm file, read as studies read them
+  if (!in.design_file.empty()) {
+    // a design.json, a C-Human session record (its submitted FSM), a studio .fsm file or a text
+    // file: read by the one design-file reader, as studies read them
     auto file = load_design_file(in.design_file);
     if (!file) throw UsageError(file.error().message);
     DesignInput text_only;
@@ -89,29 +88,6 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
     LoadedDesign d = load_design(text_only);
     d.warnings.insert(d.warnings.end(), file->warnings.begin(), file->warnings.end());
     return d;
-  }
-  if (!in.design_file.empty()) {
-    const nlohmann::json j = parse_json_or_discarded(read_file(in.design_file));
-    if (j.is_discarded() || !j.is_object() || !j.contains("best") || !j["best"].is_object())
-      throw UsageError(in.design_file + ": expected a design.json with a \"best\" object");
-    const auto& best = j["best"];
-    if (best.contains("fsm") && best["fsm"].is_string()) {
-      DesignInput fsm_only;
-      fsm_only.fsm = best["fsm"].get<std::string>();
-      LoadedDesign d = load_design(fsm_only);
-      return d;
-    }
-    if (best.contains("weights") && best["weights"].is_array()) {
-      std::string text;
-      for (const auto& w : best["weights"]) {
-        if (!w.is_number()) throw UsageError(in.design_file + ": best.weights: expected numbers");
-        text += format_shortest(w.get<double>()) + " ";
-      }
-      out.design = weights_from_text(text, in.design_file + ": best.weights");
-      out.text = text;
-      return out;
-    }
-    throw UsageError(in.design_file + ": best: expected \"fsm\" or \"weights\"");
   }
   if (!in.weights.empty() || !in.weights_file.empty()) {
     const std::string text = in.weights.empty() ? read_file(in.weights_file) : in.weights;
@@ -144,12 +120,13 @@ LoadedDesign load_design(const DesignInput& in, const std::string& fallback_fsm)
 }
 
 std::optional<TaskDefinition> task_of_design_file(const std::string& design_file) {
-  // session records and .fsm files carry no task file: the task is given with --task
-  if (design_file.empty() || design_file.ends_with(".jsonl") || design_file.ends_with(".fsm")) return std::nullopt;
-  const nlohmann::json j = parse_json_or_discarded(read_file(design_file));
-  if (j.is_discarded() || !j.is_object() || !j.contains("task_file"))
-    throw UsageError(design_file + ": expected a design.json with its task_file");
-  auto task = parse_task_json(j["task_file"].dump(), design_file + ": task_file");
+  if (design_file.empty()) return std::nullopt;
+  auto file = load_design_file(design_file);
+  if (!file) throw UsageError(file.error().message);
+  // session records, .fsm and text files carry no task file: the task is given with --task
+  if (file->kind != "design") return std::nullopt;
+  if (file->task_text.empty()) throw UsageError(design_file + ": expected a design.json with its task_file");
+  auto task = parse_task_json(file->task_text, design_file + ": task_file");
   if (!task) throw UsageError(task.error().message);
   return std::move(*task);
 }

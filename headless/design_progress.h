@@ -5,7 +5,7 @@
 #include <mutex>
 #include <string>
 
-#include "core/design/design_job.h"
+#include "experiments/design/design_job.h"
 
 namespace automode::cli {
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/protocol/study_analysis.h"
+#include "experiments/analysis/study_analysis.h"
 #include "core/util/csv.h"
 #include "core/version.h"
 #include "headless/evaluation_report.h"

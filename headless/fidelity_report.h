@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/protocol/fidelity_analysis.h"
+#include "experiments/analysis/fidelity_analysis.h"
 #include "headless/fidelity_reference.h"
 
 namespace automode::cli {

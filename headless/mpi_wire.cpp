@@ -10,6 +10,8 @@
 #include <iterator>
 #include <thread>
 
+#include "core/util/csv.h"
+
 namespace automode::cli {
 
 std::vector<char> pack_request(const RunRequest& r) {
@@ -27,9 +29,7 @@ RunRequest unpack_request(const std::vector<char>& buf) {
 }
 
 std::vector<char> pack_outcome(const RunOutcome& o, double wall_s, double waited_s) {
-  std::string flags;
-  for (const auto& f : o.flags) flags += (flags.empty() ? "" : ";") + f;
-  const std::string text = flags + '\n' + o.error;
+  const std::string text = join_flags(o.flags) + '\n' + o.error;
   const double nums[5] = {o.score, o.cost, o.wall_ms, wall_s, waited_s};
   std::vector<char> buf(sizeof nums + 1 + text.size());
   std::memcpy(buf.data(), nums, sizeof nums);
@@ -52,13 +52,7 @@ RunOutcome unpack_outcome(const std::vector<char>& buf, double* wall_s, double* 
   const size_t nl = text.find('\n');
   const std::string flags = text.substr(0, nl);
   o.error = nl == std::string::npos ? "" : text.substr(nl + 1);
-  size_t start = 0;
-  while (start < flags.size()) {
-    size_t end = flags.find(';', start);
-    if (end == std::string::npos) end = flags.size();
-    o.flags.push_back(flags.substr(start, end - start));
-    start = end + 1;
-  }
+  o.flags = split_flags(flags);
   return o;
 }
 

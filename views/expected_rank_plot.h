@@ -8,7 +8,7 @@
 #include <QString>
 #include <vector>
 
-#include "core/protocol/study_analysis.h"
+#include "experiments/analysis/study_analysis.h"
 
 namespace automode::views {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/protocol/fidelity_analysis.h"
+#include "experiments/analysis/fidelity_analysis.h"
 #include "views/axis_ticks.h"
 
 namespace automode::views {

@@ -1,6 +1,6 @@
 #pragma once
-/// The studio's .fsm files: JSON {"format": "automode-studio-fsm/1", "fsm": "<canonical string>",
-/// "layout": [[x, y], ...]}. Loading also accepts a plain text file holding just an FSM string.
+/// The studio's .fsm files as the editor uses them: Qt's points and files around the one reader and
+/// writer (experiments/records/fsm_file.h), with an automatic layout when the file has none.
 #include <QPointF>
 #include <QString>
 #include <QVector>
@@ -8,8 +8,6 @@
 #include "core/fsm/pfsm.h"
 
 namespace automode::views {
-
-inline constexpr char kFsmFileFormat[] = "automode-studio-fsm/1";
 
 /// What a .fsm file holds; positions are laid out automatically when the file has none.
 struct FsmFileContent {

@@ -24,8 +24,8 @@ std::vector<std::string> task_environments(const StudyAnalysis& a, const std::st
 
 bool task_minimised(const StudyAnalysis& a, const std::string& task) {
   // runs.csv carries no direction; a run's cost is −F for a maximised task and F for a minimised one
-  for (const StudyRun& r : a.runs)
-    if (r.task == task && !r.major_failure && std::isfinite(r.score) && r.score != 0) return r.cost == r.score;
+  for (const RunRecord& r : a.runs)
+    if (r.task == task && !r.major_failure() && std::isfinite(r.score) && r.score != 0) return r.cost == r.score;
   return false;
 }
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/protocol/study_analysis.h"
+#include "experiments/analysis/study_analysis.h"
 #include "views/boxplot.h"
 
 namespace automode::views {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/protocol/study_analysis.h"
+#include "experiments/analysis/study_analysis.h"
 #include "core/util/expected.h"
 
 namespace automode::views {

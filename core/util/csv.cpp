@@ -44,4 +44,22 @@ std::string csv_field(const std::string& value, bool always_quote) {
   return out + "\"";
 }
 
+std::string join_flags(const std::vector<std::string>& flags) {
+  std::string s;
+  for (const auto& f : flags) s += (s.empty() ? "" : ";") + f;
+  return s;
+}
+
+std::vector<std::string> split_flags(std::string_view field) {
+  std::vector<std::string> flags;
+  while (!field.empty()) {
+    const size_t end = field.find(';');
+    const std::string_view flag = field.substr(0, end);
+    if (!flag.empty()) flags.emplace_back(flag);
+    if (end == std::string_view::npos) break;
+    field.remove_prefix(end + 1);
+  }
+  return flags;
+}
+
 }  // namespace automode

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <memory>
 
-#include "core/design/design_job.h"
+#include "experiments/design/design_job.h"
 #include "core/util/number_format.h"
 #include "core/version.h"
 #include "headless/cli_error.h"

@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/fsm/automode_export.h"
+#include "core/fsm/fsm_writer.h"
 #include "core/neural/neat_genome_export.h"
 #include "core/util/json_document.h"
 #include "core/util/number_format.h"
+#include "experiments/records/fsm_file.h"
 #include "headless/argos_paths.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
@@ -23,8 +25,6 @@ namespace automode::cli {
 
 namespace {
 
-// the studio's .fsm files (views/fsm_file.h kFsmFileFormat; views is not linked here)
-constexpr char kFsmFileFormat[] = "automode-studio-fsm/1";
 
 struct ExportRequest {
   DesignInput design;
@@ -54,14 +54,11 @@ std::string resolve_design_file(DesignInput& in) {
   if (!j.is_discarded() && j.is_object()) {
     if (j.contains("best")) return path;  // design.json: load_design's own format
     in.design_file.clear();
-    if (auto f = j.find("format"); f != j.end() && (!f->is_string() || f->get<std::string>() != kFsmFileFormat))
-      throw UsageError(path + ": \"format\" is " + f->dump() + ", expected \"" + kFsmFileFormat + "\"");
-    if (auto f = j.find("fsm"); f != j.end()) {
-      if (!f->is_string()) throw UsageError(path + ": \"fsm\" must be a string, got " + f->dump());
-      in.fsm = f->get<std::string>();
-      return path + ": \"fsm\"";
-    }
-    throw UsageError(path + ": expected a design.json (with \"best\") or an .fsm file (with \"fsm\")");
+    if (!j.contains("fsm")) throw UsageError(path + ": expected a design.json (with \"best\") or an .fsm file (with \"fsm\")");
+    auto file = parse_fsm_file_text(text, path);  // the studio's .fsm reader
+    if (!file) throw UsageError(file.error().message);
+    in.fsm = write_fsm(file->fsm);
+    return path + ": \"fsm\"";
   }
   if (!j.is_discarded() && !j.is_array())
     throw UsageError(path + ": expected a design.json, an .fsm file, an FSM string or 50 weights");

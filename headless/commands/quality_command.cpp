@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/design/parameter_space.h"
-#include "core/protocol/design_file.h"
+#include "experiments/records/design_file.h"
 #include "core/util/number_format.h"
 #include "core/version.h"
 #include "headless/atomic_file.h"

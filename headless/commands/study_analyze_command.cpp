@@ -7,7 +7,7 @@
 #include <iostream>
 #include <memory>
 
-#include "core/protocol/study_analysis.h"
+#include "experiments/analysis/study_analysis.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
 #include "headless/drawing/report_drawing.h"

@@ -7,18 +7,18 @@
 #include <memory>
 #include <sstream>
 
-#include "core/protocol/run_schedule.h"
-#include "core/protocol/study.h"
-#include "core/protocol/study_checks.h"
-#include "core/protocol/study_record.h"
+#include "experiments/study/run_schedule.h"
+#include "experiments/study/study.h"
+#include "experiments/study/study_checks.h"
+#include "experiments/study/study_record.h"
 #include "headless/atomic_file.h"
 #include "headless/cli_error.h"
 #include "headless/command.h"
 #include "headless/design_progress.h"
 #include "headless/progress_bar.h"
 #include "simulation/evaluation.h"
-#include "simulation/study_loader.h"
-#include "simulation/study_runner.h"
+#include "experiments/study/study_loader.h"
+#include "experiments/study/study_runner.h"
 
 namespace automode::cli {
 
@@ -136,7 +136,7 @@ int run(const RunArgs& a) {
     return run_loaded(*study, a.resume, a, true);
   }
   if (a.file.empty() || a.out.empty()) throw UsageError("expected a study FILE and --out DIR (or --resume DIR)");
-  StudyLoad load = load_study(a.file, StudyCheckPurpose::Run);
+  StudyLoad load = load_study(a.file);
   if (!load.ok()) {
     std::fflush(stdout);
     for (const StudyIssue& i : load.issues)
@@ -148,7 +148,7 @@ int run(const RunArgs& a) {
 }
 
 int check(const std::string& file) {
-  StudyLoad load = load_study(file, StudyCheckPurpose::Check);
+  StudyLoad load = load_study(file);
   print_issues(load, std::cout, true, true);
   int errors = 0, warnings = 0;
   for (const StudyIssue& i : load.issues) (i.error ? errors : warnings)++;
@@ -184,7 +184,7 @@ int check(const std::string& file) {
 int schedule(const ScheduleArgs& a) {
   auto study = load_study_file(a.file);
   if (!study) throw UsageError(study.error().message);
-  const auto issues = check_study(*study, StudyCheckPurpose::Check);
+  const auto issues = check_study(*study);
   if (has_errors(issues)) {
     std::fflush(stdout);
     for (const StudyIssue& i : issues)

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/protocol/study_analysis.h"
+#include "experiments/analysis/study_analysis.h"
 #include "core/util/expected.h"
 #include "headless/fidelity_report.h"
 

@@ -139,9 +139,11 @@ class DesignPanelTest : public QObject {
     DesignPanel panel;
     panel.setTask("smoke", QString::fromStdString(*find_task_text("smoke")));
     panel.setMethod("chocolate");
-    panel.setBudget(2000);
+    // slow enough to be caught running: with 2000 the design (2.5 s) sometimes ended between two
+    // of the panel's reads of its directory (every 0.5 s) right after its first estimate
+    panel.setBudget(8000);
     panel.setSeed(8);
-    panel.setJobs(1);  // slow enough to be caught running
+    panel.setJobs(1);
     const QString dir = tmp_.path() + "/live";
     panel.setOutputDirectory(dir);
     QSignalSpy done(&panel.runner(), &DesignRunner::finished);
@@ -155,7 +157,7 @@ class DesignPanelTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(load_best->isEnabled() || !panel.running(), 120000);
     QVERIFY2(panel.running(), "the design ended before its first estimate was shown");
     QVERIFY(!plot->data().best.empty());
-    QCOMPARE(plot->data().budget, 2000.0);
+    QCOMPARE(plot->data().budget, 8000.0);
     const QString live = panel.currentBest();
     load_best->click();
     QCOMPARE(loaded.count(), 1);
@@ -168,7 +170,7 @@ class DesignPanelTest : public QObject {
     const auto& d = plot->data();
     QVERIFY(d.best.size() >= panel.trace().best().size() && !d.elites.empty());
     QCOMPARE(d.best.back().y(), -panel.trace().best().back().cost);
-    for (const QPointF& q : d.best) QVERIFY(q.x() >= 0 && q.x() <= 2000);
+    for (const QPointF& q : d.best) QVERIFY(q.x() >= 0 && q.x() <= 8000);
     QVERIFY(!d.lower_is_better);
     load_best->click();
     QCOMPARE(loaded.at(1).at(0).toString(), panel.resultDesign());  // the last race's best is the result

@@ -18,7 +18,7 @@
 #include "app/autosave.h"
 #include "views/fsm_file.h"
 #include "app/session_panel.h"
-#include "app/session_record.h"
+#include "experiments/records/session_record.h"
 #include "app/task_panel.h"
 #include "app/test_panel.h"
 #include "core/fsm/fsm_reader.h"

@@ -14,8 +14,8 @@
 #include <QtTest>
 
 #include "app/protocol_panel.h"
-#include "simulation/study_runner.h"
-#include "tests/simulation/study_test_support.h"
+#include "experiments/study/study_runner.h"
+#include "tests/experiments/study/study_test_support.h"
 
 using namespace automode;
 using namespace automode::studio;
@@ -53,7 +53,7 @@ class ProtocolPanelTest : public QObject {
     nlohmann::json j = automode::testing::tiny_study();
     j["methods"].erase(1);  // Vanilla and C-Human only: a run of a few seconds
     const std::string path = automode::testing::write_study(base, j);
-    StudyLoad load = load_study(path, StudyCheckPurpose::Run);
+    StudyLoad load = load_study(path);
     QVERIFY2(load.ok(), load.first_error().c_str());
     const std::string out = base + "/out";
     StudyRunOptions options;
@@ -83,7 +83,7 @@ class ProtocolPanelTest : public QObject {
     nlohmann::json j = automode::testing::tiny_study();
     j["methods"].erase(1);  // Vanilla and C-Human only: a run of a few seconds
     const std::string path = automode::testing::write_study(base, j);
-    StudyLoad load = load_study(path, StudyCheckPurpose::Run);
+    StudyLoad load = load_study(path);
     QVERIFY(load.ok());
     QVERIFY(run_study(*load.study, base + "/reference", {}).ok());
 
@@ -133,7 +133,7 @@ class ProtocolPanelTest : public QObject {
     nlohmann::json j = automode::testing::tiny_study();
     j["methods"][1]["budget"] = 4000;  // a Chocolate design long enough to be caught running
     const std::string path = automode::testing::write_study(base, j);
-    StudyLoad load = load_study(path, StudyCheckPurpose::Run);
+    StudyLoad load = load_study(path);
     QVERIFY(load.ok());
     StudyRunOptions reference;
     reference.jobs = 2;

@@ -7,6 +7,7 @@
 
 #include "app/session_panel.h"
 
+using namespace automode;
 using namespace automode::studio;
 
 namespace {

@@ -6,8 +6,8 @@
 #include <QtTest>
 
 #include "app/tour_study.h"
-#include "core/protocol/run_schedule.h"
-#include "simulation/study_loader.h"
+#include "experiments/study/run_schedule.h"
+#include "experiments/study/study_loader.h"
 
 using namespace automode;
 using namespace automode::studio;
@@ -20,7 +20,7 @@ class TourStudyTest : public QObject {
     QString error;
     const QString path = write_tour_study(tmp.path(), AUTOMODE_SOURCE_DIR "/resources", &error);
     QVERIFY2(!path.isEmpty(), qPrintable(error));
-    StudyLoad load = load_study(path.toStdString(), StudyCheckPurpose::Run);
+    StudyLoad load = load_study(path.toStdString());
     QVERIFY2(load.ok(), load.first_error().c_str());
     const Study& s = load.study->study;
     QCOMPARE(s.tasks.size(), size_t(5));  // Study B's five tasks

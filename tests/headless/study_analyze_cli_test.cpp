@@ -160,7 +160,7 @@ TEST(StudyAnalyzeCli, DefaultReportDirectoryAndWithinTaskCheck) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(fs::exists(dir + "/report/report.html"), AUTOMODE_CLI_DRAWS == 1);
   EXPECT_EQ(fs::exists(dir + "/report/expected-ranks-pseudo-reality-within-task.svg"), AUTOMODE_CLI_DRAWS == 1);
-  // R (the ms function of tests/core/protocol/study_analysis_test.cpp on the pseudo-reality costs)
+  // R (the ms function of tests/experiments/analysis/study_analysis_test.cpp on the pseudo-reality costs)
   //   → T 5.8197674418604652, p 0.054482064624676557
   auto f = rows_by_key(slurp(dir + "/report/friedman-within-task.csv"));
   const auto& pr = f["pseudo-reality,3"];

@@ -5,7 +5,7 @@
 #include <QtTest>
 #include <cmath>
 
-#include "core/protocol/fidelity_analysis.h"
+#include "experiments/analysis/fidelity_analysis.h"
 #include "views/fidelity_scatter.h"
 #include "views/offscreen_render.h"
 

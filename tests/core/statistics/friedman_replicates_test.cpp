@@ -1,5 +1,5 @@
 // Friedman with replicates (Mack–Skillings) against R. ms() is the R function of
-// tests/core/protocol/study_analysis_test.cpp (the statistic written from its definition).
+// tests/experiments/analysis/study_analysis_test.cpp (the statistic written from its definition).
 #include "core/statistics/friedman_replicates.h"
 
 #include <gtest/gtest.h>
