@@ -15,14 +15,13 @@
 #include <QVBoxLayout>
 #include <chrono>
 #include <climits>
-#include <nlohmann/json.hpp>
 
 #include "app/design_budget.h"
 #include "app/design_runner.h"
 #include "app/duration_format.h"
-#include "core/util/json_document.h"
 #include "core/version.h"
 #include "simulation/evaluation.h"
+#include "tasks/task_file.h"
 #include "views/convergence_plot.h"
 
 namespace automode::studio {
@@ -35,13 +34,6 @@ QString file_safe(QString s) {
   return s.isEmpty() ? QStringLiteral("task") : s;
 }
 }  // namespace
-
-bool task_json_maximises(const std::string& task_json) {
-  const auto j = parse_json_or_discarded(task_json);
-  if (!j.is_object() || !j.contains("objective") || !j["objective"].is_object()) return true;
-  const auto& d = j["objective"].contains("direction") ? j["objective"]["direction"] : nlohmann::json();
-  return !(d.is_string() && d.get<std::string>() == "min");
-}
 
 QString DesignPanel::defaultOutputDirectory(const QString& method, const QString& task_id, const QDateTime& when) {
   return QStringLiteral("runs/%1-%2-%3").arg(method, file_safe(task_id), when.toString("yyyyMMdd-HHmmss"));
@@ -290,14 +282,14 @@ QString DesignPanel::currentBest() const { return QString::fromStdString(trace_.
 void DesignPanel::refreshTrace() {
   trace_.update();
   if (!runner_->running() && trace_.caughtUp()) trace_timer_->stop();  // nothing more will come
-  const bool max = maximises();
-  auto f = [max](double cost) { return max ? -cost : cost; };
+  const Direction direction = taskDirection();
+  auto f = [direction](double cost) { return score_of_cost(cost, direction); };
   views::ConvergenceData d;
   for (const ConvergencePoint& p : trace_.best()) d.best.emplace_back(static_cast<double>(p.runs), f(p.cost));
   for (const ConvergencePoint& p : trace_.elites()) d.elites.emplace_back(static_cast<double>(p.runs), f(p.cost));
   // the x axis spans the budget: the design's, or before one the budget box's
   d.budget = static_cast<double>(runner_->settings().budget > 0 ? runner_->settings().budget : budget_->value());
-  d.lower_is_better = !max;
+  d.lower_is_better = direction == Direction::Min;
   convergence_->setData(std::move(d));
   const QString best = currentBest();
   if (best.isEmpty()) {
@@ -320,7 +312,7 @@ void DesignPanel::loadCurrentBest() {
   if (!best.isEmpty()) emit designLoaded(best);
 }
 
-bool DesignPanel::maximises() const { return task_json_maximises(runner_->settings().task_text); }
+Direction DesignPanel::taskDirection() const { return task_json_direction(runner_->settings().task_text); }
 
 void DesignPanel::onProgress(const DesignProgress& p) {
   progress_->setRange(0, static_cast<int>(std::min<long>(p.budget, INT_MAX)));
@@ -335,14 +327,14 @@ void DesignPanel::onProgress(const DesignProgress& p) {
   iteration_->setText(p.iteration > 0 ? (evostick ? tr("generation %1") : tr("%1")).arg(p.iteration) : QStringLiteral("–"));
   alive_->setText(p.alive > 0 ? QString::number(p.alive) : QStringLiteral("–"));
   if (p.has_best) {
-    const double score = maximises() ? -p.best_mean_cost : p.best_mean_cost;
+    const double score = score_of_cost(p.best_mean_cost, taskDirection());
     best_->setText(tr("mean F %1").arg(score, 0, 'g', 6));
   }
 }
 
 void DesignPanel::onFinished(const QString& text, double cost, const QString& dir) {
   result_ = text;
-  const double score = maximises() ? -cost : cost;
+  const double score = score_of_cost(cost, taskDirection());
   best_->setText(tr("mean F %1").arg(score, 0, 'g', 6));
   eta_->setText(format_hms(0));
   // what the design used, which a race that ends early leaves below the budget

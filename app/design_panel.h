@@ -12,6 +12,7 @@
 #include "app/design_trace.h"
 #include "app/rate_estimator.h"
 #include "experiments/design/design_job.h"
+#include "tasks/objectives/objective.h"
 
 class QComboBox;
 class QLabel;
@@ -86,8 +87,8 @@ class DesignPanel : public QWidget {
   void chooseDirectory();
   void chooseResume();
   double now() const;
-  bool maximises() const;  ///< of the running (or last) job's task
-  void ended();            ///< reads the rest of the trace once the design stopped
+  Direction taskDirection() const;  ///< of the running (or last) job's task
+  void ended();                     ///< reads the rest of the trace once the design stopped
 
   DesignRunner* runner_;
   std::function<double()> clock_;
@@ -120,8 +121,5 @@ class DesignPanel : public QWidget {
   QTimer* trace_timer_;
   DesignTrace trace_;
 };
-
-/// true unless the task's JSON says "direction": "min" (design.json's convention)
-bool task_json_maximises(const std::string& task_json);
 
 }  // namespace automode::studio

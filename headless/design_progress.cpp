@@ -6,9 +6,9 @@
 
 namespace automode::cli {
 
-DesignProgressDisplay::DesignProgressDisplay(std::string label, bool maximise, bool generations)
+DesignProgressDisplay::DesignProgressDisplay(std::string label, Direction direction, bool generations)
     : label_(std::move(label)),
-      maximise_(maximise),
+      direction_(direction),
       generations_(generations),
       tty_(::isatty(STDERR_FILENO)),
       start_(std::chrono::steady_clock::now()),
@@ -29,7 +29,7 @@ void DesignProgressDisplay::draw(bool force) {
   const double eta = rate > 0 ? (last_.budget - done) / rate : 0;
   const int percent = last_.budget > 0 ? static_cast<int>(done * 100 / last_.budget) : 100;
   char best[64] = "-";
-  if (last_.has_best) std::snprintf(best, sizeof best, "%.6g", maximise_ ? -last_.best_mean_cost : last_.best_mean_cost);
+  if (last_.has_best) std::snprintf(best, sizeof best, "%.6g", score_of_cost(last_.best_mean_cost, direction_));
   char line[256];
   std::snprintf(line, sizeof line, "%s %ld/%ld sims (%d%%)  %.1f/s  ETA %.0fs  %s %d  alive %d  best %s", label_.c_str(),
                 done, last_.budget, percent, rate, eta, generations_ ? "generation" : "iteration", last_.iteration,

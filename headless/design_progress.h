@@ -6,12 +6,13 @@
 #include <string>
 
 #include "experiments/design/design_job.h"
+#include "tasks/objectives/objective.h"
 
 namespace automode::cli {
 
 class DesignProgressDisplay {
  public:
-  DesignProgressDisplay(std::string label, bool maximise, bool generations);
+  DesignProgressDisplay(std::string label, Direction direction, bool generations);
   /// after every finished run and race step
   void update(const DesignProgress& p);
   void finish();
@@ -19,7 +20,7 @@ class DesignProgressDisplay {
  private:
   void draw(bool force);
   std::string label_;
-  bool maximise_;
+  Direction direction_;
   bool generations_;
   bool tty_;
   std::mutex mutex_;

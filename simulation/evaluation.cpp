@@ -1,8 +1,11 @@
 #include "simulation/evaluation.h"
 
+#include <atomic>
 #include <chrono>
 #include <mutex>
 #include <thread>
+
+#include "core/util/parallel_for.h"
 
 namespace automode {
 
@@ -35,24 +38,17 @@ std::vector<Expected<EvaluationResult>> evaluate_seeds(const World& world, const
                                                        const SimulationOptions& options,
                                                        const std::function<void(int)>& on_done) {
   std::vector<Expected<EvaluationResult>> results(seeds.size(), Error{"not run"});
-  std::atomic<size_t> next{0};
   std::atomic<int> done{0};
   std::mutex report;
-  auto worker = [&] {
-    for (size_t k = next++; k < seeds.size(); k = next++) {
-      results[k] = evaluate_run(world, design, seeds[k], options);
-      const int count = ++done;
-      if (on_done) {
-        std::lock_guard<std::mutex> lock(report);
-        on_done(count);
-      }
+  parallel_for(seeds.size(), jobs, [&](size_t k) {
+    results[k] = evaluate_run(world, design, seeds[k], options);
+    const int count = ++done;
+    if (on_done) {
+      std::lock_guard<std::mutex> lock(report);
+      on_done(count);
     }
-  };
-  jobs = std::max(1, std::min<int>(jobs, static_cast<int>(seeds.size())));
-  std::vector<std::thread> threads;
-  for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+    return true;
+  });
   return results;
 }
 

@@ -1,12 +1,12 @@
 #include "simulation/run_evaluator_threads.h"
 
-#include <atomic>
 #include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
 
+#include "core/util/parallel_for.h"
 #include "simulation/evaluation.h"
 
 namespace automode {
@@ -21,7 +21,7 @@ RunOutcome outcome_of(const World& world, const Expected<EvaluationResult>& r) {
     return o;
   }
   o.score = r->score;
-  o.cost = world.task.objective.direction == Direction::Max ? -r->score : r->score;
+  o.cost = cost_of_score(r->score, world.task.objective.direction);
   o.flags = r->flags;
   o.wall_ms = r->cpu_ms;
   return o;
@@ -49,24 +49,16 @@ std::vector<RunOutcome> ThreadedRunEvaluator::run(std::span<const RunRequest> ba
     per_request[k] = slot.get();
   }
   std::vector<RunOutcome> out(batch.size());
-  std::atomic<size_t> next{0};
   std::mutex report;
-  auto worker = [&] {
-    for (size_t k = next++; k < batch.size(); k = next++) {
-      const Expected<Design>& d = *per_request[k];
-      out[k] = d ? outcome_of(world_, evaluate_run(world_, *d, batch[k].seed, options_))
-                 : failure("design: " + d.error().message);
-      if (on_done) {
-        std::lock_guard<std::mutex> lock(report);
-        on_done(k, out[k]);
-      }
+  parallel_for(batch.size(), jobs_, [&](size_t k) {
+    const Expected<Design>& d = *per_request[k];
+    out[k] = d ? outcome_of(world_, evaluate_run(world_, *d, batch[k].seed, options_)) : failure("design: " + d.error().message);
+    if (on_done) {
+      std::lock_guard<std::mutex> lock(report);
+      on_done(k, out[k]);
     }
-  };
-  const int threads = std::min<int>(jobs_, static_cast<int>(batch.size()));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+    return true;
+  });
   return out;
 }
 

@@ -184,4 +184,10 @@ Expected<TaskDefinition> load_task_file(const std::string& path) {
   return parse_task_json(*text, path);
 }
 
+Direction task_json_direction(std::string_view text) {
+  const nlohmann::json j = parse_json_or_discarded(text);
+  if (!j.is_object() || !j.contains("objective") || !j["objective"].is_object()) return Direction::Max;
+  return json_value_or(j["objective"], "direction", std::string("max")) == "min" ? Direction::Min : Direction::Max;
+}
+
 }  // namespace automode

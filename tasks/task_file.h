@@ -17,6 +17,11 @@ inline constexpr std::string_view kTaskFormat = "automode-studio-task/1";
 /// JSON, "<source>: line L, column C: ...".
 Expected<TaskDefinition> parse_task_json(std::string_view text, const std::string& source_name);
 
+/// The objective's direction in a task file's text, without building the task (its grids): what a
+/// design job and the studio's design dock need to turn costs back into scores. Max when the text
+/// has none (a task file must give it; parse_task_json says so).
+Direction task_json_direction(std::string_view text);
+
 /// Reads and parses a task file; the path is the error's source name.
 Expected<TaskDefinition> load_task_file(const std::string& path);
 

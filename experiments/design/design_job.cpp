@@ -24,6 +24,8 @@
 #include "core/util/text_file.h"
 #include "core/version.h"
 #include "experiments/records/design_file.h"
+#include "tasks/objectives/objective.h"
+#include "tasks/task_file.h"
 
 namespace automode {
 
@@ -295,8 +297,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
   simulated_ms_ = (*ledger)->simulated_ms();
 
   // the task's direction turns the mean cost back into a mean score
-  const nlohmann::json task = parse_json_or_discarded(s.task_text);
-  const bool maximise = task.is_object() && task.contains("objective") && json_value_or(task["objective"], "direction", "max") == "max";
+  const Direction direction = task_json_direction(s.task_text);
   nlohmann::json best;
   if (result.best.rfind(kWeightsPrefix, 0) == 0) {
     std::istringstream in(result.best.substr(kWeightsPrefix.size()));
@@ -307,7 +308,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
     best["fsm"] = result.best;
   }
   best["mean_cost"] = result.best_mean_cost;
-  best["mean_score"] = maximise ? -result.best_mean_cost : result.best_mean_cost;
+  best["mean_score"] = score_of_cost(result.best_mean_cost, direction);
   best["instances"] = result.best_instances;
   nlohmann::json out = settings_json(s);
   out["format"] = kDesignFormat;
@@ -315,7 +316,7 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
   out["iterations"] = result.iterations;
   out["stop_reason"] = result.stop_reason;
   out["best"] = best;
-  out["direction"] = maximise ? "max" : "min";
+  out["direction"] = direction == Direction::Max ? "max" : "min";
   out["check"] = design_check(out, s);
   auto w = write_file_atomically(dir_ + "/design.json", out.dump(2) + "\n");
   if (!w) return w.error();

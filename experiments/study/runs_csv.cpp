@@ -84,9 +84,9 @@ bool RunRecord::major_failure() const {
   return (std::isinf(cost) && cost > 0) || std::find(flags.begin(), flags.end(), "major_failure") != flags.end();
 }
 
-double run_cost(double score, bool maximise, const std::vector<std::string>& flags) {
+double run_cost(double score, Direction direction, const std::vector<std::string>& flags) {
   if (std::find(flags.begin(), flags.end(), "major_failure") != flags.end()) return kInf;
-  return maximise ? -score : score;
+  return cost_of_score(score, direction);
 }
 
 std::string format_run_row(const RunRecord& r) {

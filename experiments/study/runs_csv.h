@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/util/expected.h"
+#include "tasks/objectives/objective.h"
 
 namespace automode {
 
@@ -33,8 +34,9 @@ struct RunRecord {
   bool major_failure() const;
 };
 
-/// The analysis cost of a run (spec §5.1).
-double run_cost(double score, bool maximise, const std::vector<std::string>& flags);
+/// The analysis cost of a run (spec §5.1): the design cost of its score (cost_of_score), +∞ for
+/// a major failure.
+double run_cost(double score, Direction direction, const std::vector<std::string>& flags);
 
 /// A runs.csv row without the newline.
 std::string format_run_row(const RunRecord& run);

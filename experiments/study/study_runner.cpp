@@ -20,6 +20,7 @@
 #include "experiments/study/study_record.h"
 #include "core/util/file_write.h"
 #include "core/util/json_document.h"
+#include "core/util/parallel_for.h"
 #include "core/util/text_file.h"
 #include "core/version.h"
 #include "simulation/design.h"
@@ -326,13 +327,13 @@ class Runner {
     // runs finish in any order; rows are written strictly in schedule order, so the file is the
     // same whatever the threads, and a kill leaves a prefix of the schedule to resume from
     std::vector<std::optional<Expected<EvaluationResult>>> results(pending.size());
-    std::atomic<size_t> next{0};
     std::atomic<bool> stop{false};
     std::mutex mutex;
     size_t written = 0;
     std::optional<Error> failure;
-    auto worker = [&] {
-      for (size_t k = next++; k < pending.size() && !stop && !cancelled(); k = next++) {
+    parallel_for(pending.size(), o_.jobs, [&](size_t k) {
+      if (stop || cancelled()) return false;
+      {
         const ScheduledRun& r = *pending[k];
         const Design& d = designs.at({r.method, r.task});
         const World& w = *worlds_.at(r.task);
@@ -365,7 +366,7 @@ class Runner {
             rec.score = x->score;
             rec.flags = x->flags;
           }
-          rec.cost = run_cost(rec.score, w_of(p.task).task.objective.direction == Direction::Max, rec.flags);
+          rec.cost = run_cost(rec.score, w_of(p.task).task.objective.direction, rec.flags);
           rec.design_hash = rows.at({p.method, p.task}).design_hash;
           rec.version = kAutomodeVersion;
           auto a = (*writer)->append(rec);
@@ -381,12 +382,8 @@ class Runner {
         }
         if (failure) stop = true;
       }
-    };
-    const int threads = std::max(1, std::min<int>(o_.jobs, static_cast<int>(pending.size())));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+      return true;
+    });
     summary_.cancelled = cancelled() && written < pending.size();
     log.event({{"event", failure ? "assessment_failed" : "assessment_end"}, {"recorded", summary_.runs_recorded},
                {"complete", summary_.complete()}, {"cancelled", summary_.cancelled}});

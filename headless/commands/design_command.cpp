@@ -69,7 +69,7 @@ int run_design_job(DesignJob& job, int jobs, bool quiet, RunEvaluator* evaluator
   }
   const World world(*task);
   ThreadedRunEvaluator threads(world, jobs > 0 ? jobs : default_jobs());
-  DesignProgressDisplay display(s.method + " " + task->id, task->objective.direction == Direction::Max,
+  DesignProgressDisplay display(s.method + " " + task->id, task->objective.direction,
                                 s.method == "evostick");
   RunEvaluator& evaluator = evaluator_override ? *evaluator_override : threads;
   const auto start = std::chrono::steady_clock::now();
@@ -78,7 +78,7 @@ int run_design_job(DesignJob& job, int jobs, bool quiet, RunEvaluator* evaluator
   if (!quiet) display.finish();
   if (!result) throw UsageError(result.error().message);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double score = task->objective.direction == Direction::Max ? -result->best_mean_cost : result->best_mean_cost;
+  const double score = score_of_cost(result->best_mean_cost, task->objective.direction);
   std::cout << "design " << job.dir() << ": " << s.method << " on " << task->id << ", budget " << s.budget << ", "
             << result->runs_used << " simulations (" << job.replayed() << " replayed from the ledger), seed " << s.seed
             << "\n";

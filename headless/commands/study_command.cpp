@@ -47,7 +47,7 @@ class StudyDisplay {
           finish_design();
           label_ = p.what;
           design_ = std::make_unique<DesignProgressDisplay>("[" + std::to_string(p.done + 1) + "/" + std::to_string(p.total) + "] " + p.what,
-                                                            maximise(p.what), is_evostick(p.what));
+                                                            direction(p.what), is_evostick(p.what));
         }
         design_->update(*p.design);
       } else {
@@ -87,13 +87,13 @@ class StudyDisplay {
     const StudyMethod* m = method_of(what);
     return m && m->kind == "evostick";
   }
-  bool maximise(const std::string& what) const {
+  Direction direction(const std::string& what) const {
     const size_t on = what.rfind(" on ");
-    if (on == std::string::npos) return true;
+    if (on == std::string::npos) return Direction::Max;
     const std::string task = what.substr(on + 4);
     for (const LoadedTask& t : study_.tasks)
-      if (t.key == task) return t.definition.objective.direction == Direction::Max;
-    return true;
+      if (t.key == task) return t.definition.objective.direction;
+    return Direction::Max;
   }
 
   const LoadedStudy& study_;

@@ -107,8 +107,8 @@ void register_target_runner(CLI::App& app, Action& action) {
       const World world(task);
       auto r = evaluate_run(world, d.design, a->seed);
       if (!r) throw UsageError(task.id + ": " + r.error().message);
-      // irace minimises: cost = −F for maximised objectives, F for minimised ones
-      const double cost = task.objective.direction == Direction::Max ? -r->score : r->score;
+      // irace minimises the cost
+      const double cost = cost_of_score(r->score, task.objective.direction);
       std::cout << format_shortest(cost) << "\n";
       return kExitOk;
     };

@@ -13,6 +13,12 @@ namespace automode {
 
 enum class Direction { Max, Min };
 
+/// The cost a design method minimises for a score F (design-methods.md §1; irace minimises too):
+/// −F for a maximised objective, F for a minimised one. score_of_cost is its inverse. The only
+/// place the sign is decided.
+inline double cost_of_score(double score, Direction direction) { return direction == Direction::Max ? -score : score; }
+inline double score_of_cost(double cost, Direction direction) { return direction == Direction::Max ? -cost : cost; }
+
 /// F and the flags a measure raised (e.g. "major_failure", "no_allowed_robot").
 struct ObjectiveResult {
   double value = 0;

@@ -43,9 +43,9 @@ void spit(const std::string& path, const std::string& text) {
 }  // namespace
 
 TEST(RunsCsv, Cost) {
-  EXPECT_EQ(run_cost(3, true, {}), -3);
-  EXPECT_EQ(run_cost(3, false, {}), 3);
-  EXPECT_TRUE(std::isinf(run_cost(3, true, {"major_failure"})));
+  EXPECT_EQ(run_cost(3, Direction::Max, {}), -3);
+  EXPECT_EQ(run_cost(3, Direction::Min, {}), 3);
+  EXPECT_TRUE(std::isinf(run_cost(3, Direction::Max, {"major_failure"})));
 }
 
 TEST(RunsCsv, RowFormat) {
