@@ -1,20 +1,10 @@
 #include "views/fsm_defaults.h"
 
-#include <cmath>
 #include <string>
 
 namespace automode::views {
 
-double default_parameter_value(const ModuleSpec& module, const ParameterSpec& param) {
-  // Fig. 2 (modules-and-fsm.md §6.1): attraction α = 5, black/gray floor β = 1, fixed probability β = 0.25
-  if (module.kind == ModuleKind::Behaviour && module.name == "attraction") return 5;
-  if (module.kind == ModuleKind::Condition && param.flag == "p") {
-    if (module.name == "fixed-probability") return 0.25;
-    if (module.name == "black-floor" || module.name == "gray-floor" || module.name == "white-floor") return 1;
-  }
-  const double mid = (param.min + param.max) / 2;
-  return param.type == ParamType::Integer ? std::floor(mid) : mid;
-}
+double default_parameter_value(const ModuleSpec&, const ParameterSpec& param) { return param.editor_default; }
 
 ModuleParams default_parameters(const ModuleSpec& module) {
   ModuleParams params;

@@ -17,15 +17,26 @@ struct ModuleParamRow {
   std::vector<int> modules;
 };
 
-// names follow the reference grammar (new_grammar.txt); domains come from the registry
+// names (the reference grammar's, new_grammar.txt) and domains come from the registry: one row per
+// irace name, in registry order, with the modules that use it
+std::vector<ModuleParamRow> rows_of(std::span<const ModuleSpec> modules) {
+  std::vector<ModuleParamRow> rows;
+  for (const ModuleSpec& m : modules)
+    for (const ParameterSpec& p : m.params) {
+      auto row = std::find_if(rows.begin(), rows.end(), [&](const ModuleParamRow& r) { return r.stem == p.irace; });
+      if (row == rows.end()) rows.push_back({p.irace, p.flag, {m.id}});
+      else row->modules.push_back(m.id);
+    }
+  return rows;
+}
+
 const std::vector<ModuleParamRow>& behaviour_rows() {
-  static const std::vector<ModuleParamRow> rows{{"RWM", "rwm", {0}}, {"ATT", "att", {4}}, {"REP", "rep", {5}}};
+  static const std::vector<ModuleParamRow> rows = rows_of(behaviours());
   return rows;
 }
 
 const std::vector<ModuleParamRow>& condition_rows() {
-  static const std::vector<ModuleParamRow> rows{
-      {"P", "p", {0, 1, 2, 5}}, {"B", "p", {3}}, {"W", "w", {3}}, {"BI", "p", {4}}, {"WI", "w", {4}}};
+  static const std::vector<ModuleParamRow> rows = rows_of(conditions());
   return rows;
 }
 

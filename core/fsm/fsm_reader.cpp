@@ -53,7 +53,7 @@ std::optional<Flag> parse_flag(std::string_view t) {
   return f;
 }
 
-bool is_one_of(std::string_view s, std::initializer_list<std::string_view> list) {
+bool is_one_of(std::string_view s, std::span<const std::string_view> list) {
   return std::find(list.begin(), list.end(), s) != list.end();
 }
 
@@ -191,22 +191,23 @@ class Reader {
     return m;
   }
 
-  std::vector<ParamFlag> behaviour_flags(const ModuleSpec& behaviour) const {
-    std::vector<ParamFlag> flags{{"rwm", "rwm"}, {"att", "att"}, {"rep", "rep"}};
+  // the flags a module's slice may hold, from the registry: every numeric flag of the kind, and in
+  // the named dialect every paper stem, the module's own meaning first (α is att for attraction,
+  // rep for repulsion: §5.4)
+  std::vector<ParamFlag> param_flags(std::span<const ModuleSpec> kind, const ModuleSpec* module) const {
+    std::vector<ParamFlag> flags;
+    auto add = [&](std::string_view stem, std::string_view key) {
+      for (const ParamFlag& f : flags)
+        if (f.stem == stem) return;
+      flags.push_back({stem, key});
+    };
+    for (const ModuleSpec& m : kind)
+      for (const ParameterSpec& p : m.params) add(p.flag, p.flag);
     if (named()) {
-      flags.push_back({"tau", "rwm"});
-      // α is att for attraction, rep for repulsion (§5.4)
-      flags.push_back({"alpha", behaviour.id == 5 ? "rep" : "att"});
-    }
-    return flags;
-  }
-
-  std::vector<ParamFlag> condition_flags() const {
-    std::vector<ParamFlag> flags{{"p", "p"}, {"w", "w"}};
-    if (named()) {
-      flags.push_back({"beta", "p"});
-      flags.push_back({"xi", "p"});
-      flags.push_back({"eta", "w"});
+      if (module)
+        for (const ParameterSpec& p : module->params) add(p.named_flag, p.flag);
+      for (const ModuleSpec& m : kind)
+        for (const ParameterSpec& p : m.params) add(p.named_flag, p.flag);
     }
     return flags;
   }
@@ -281,7 +282,7 @@ class Reader {
     auto behaviour = read_module(begin, ModuleKind::Behaviour);
     if (!behaviour) return behaviour.error();
     state.behaviour = (*behaviour)->id;
-    if (auto e = read_params(begin, begin, end, si, owner, **behaviour, behaviour_flags(**behaviour), state.params))
+    if (auto e = read_params(begin, begin, end, si, owner, **behaviour, param_flags(behaviours(), *behaviour), state.params))
       return e;
 
     // outgoing edges: a state without --ni is absorbing
@@ -356,7 +357,7 @@ class Reader {
     auto condition = read_module(*c_at, ModuleKind::Condition);
     if (!condition) return condition.error();
     edge.condition = (*condition)->id;
-    return read_params(*c_at, begin, end, ij, owner, **condition, condition_flags(), edge.params);
+    return read_params(*c_at, begin, end, ij, owner, **condition, param_flags(conditions(), nullptr), edge.params);
   }
 
   // why a token that no lookup consumed does not belong where it stands
@@ -365,12 +366,16 @@ class Reader {
     if (!looks_like_flag(t)) return "stray value, no flag takes it";
     auto f = parse_flag(t);
     if (!f) return "unknown flag";
-    const bool named_stem = is_one_of(f->stem, {"tau", "alpha", "beta", "xi", "eta"});
+    const bool named_stem = is_one_of(f->stem, behaviour_named_flags()) || is_one_of(f->stem, condition_named_flags());
     if (named_stem && !named())
       return "paper-dialect flag in a numeric-dialect string (the named dialect is chosen when a '--sN' value is a "
              "behaviour name)";
-    const bool state_flag = (is_one_of(f->stem, {"rwm", "att", "rep", "n", "tau", "alpha"})) && f->i >= 0 && f->j < 0;
-    const bool edge_flag = is_one_of(f->stem, {"n", "c", "p", "w", "beta", "xi", "eta"}) && f->i >= 0 && f->j >= 0;
+    // a state's slice: its edge count and its behaviour's parameters; an edge's: its target, its
+    // condition and the condition's parameters (the module flags come from the registry)
+    const bool state_flag = (f->stem == "n" || is_one_of(f->stem, behaviour_param_flags()) ||
+                             is_one_of(f->stem, behaviour_named_flags())) && f->i >= 0 && f->j < 0;
+    const bool edge_flag = (f->stem == "n" || f->stem == "c" || is_one_of(f->stem, condition_param_flags()) ||
+                            is_one_of(f->stem, condition_named_flags())) && f->i >= 0 && f->j >= 0;
     if (!state_flag && !edge_flag) return "unknown flag";
     if (f->i >= k_)
       return "state index " + std::to_string(f->i) + " out of range 0.." + std::to_string(k_ - 1);

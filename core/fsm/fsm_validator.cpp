@@ -34,7 +34,7 @@ class Checker {
 
   // params of one module: expressible keys, duplicates, relevance, design space, required ones
   void params(const std::string& where, const ModuleSpec* module, const ModuleParams& params,
-              std::initializer_list<std::string_view> writable) {
+              std::span<const std::string_view> writable) {
     for (size_t a = 0; a < params.values.size(); ++a) {
       const auto& [key, value] = params.values[a];
       const std::string shown = key + " = " + format_shortest(value);
@@ -96,7 +96,7 @@ std::vector<FsmIssue> validate_fsm(const Pfsm& fsm, int max_states, int max_edge
                   std::to_string(kModuleCount - 1));
     else
       where += " (" + std::string(behaviour->label) + ")";
-    check.params(where, behaviour, state.params, {"rwm", "att", "rep"});
+    check.params(where, behaviour, state.params, behaviour_param_flags());
 
     const int t = static_cast<int>(state.edges.size());
     if (t > max_edges)
@@ -116,7 +116,7 @@ std::vector<FsmIssue> validate_fsm(const Pfsm& fsm, int max_states, int max_edge
                     std::to_string(kModuleCount - 1));
       else
         at += " (" + std::string(condition->label) + ")";
-      check.params(at, condition, edge.params, {"p", "w"});
+      check.params(at, condition, edge.params, condition_param_flags());
     }
     check.at(i);
   }

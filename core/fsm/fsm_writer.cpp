@@ -9,8 +9,6 @@ namespace automode {
 
 namespace {
 
-constexpr std::string_view kBehaviourKeys[] = {"rwm", "att", "rep"};
-constexpr std::string_view kEdgeKeys[] = {"p", "w"};
 
 std::string edge_suffix(int i, int j) { return std::to_string(i) + "x" + std::to_string(j); }
 
@@ -39,7 +37,7 @@ std::string write_fsm(const Pfsm& fsm) {
     const int i = static_cast<int>(si);
     const PfsmState& state = fsm.states[si];
     out += " --s" + std::to_string(i) + " " + std::to_string(state.behaviour);
-    for (auto key : kBehaviourKeys)
+    for (auto key : behaviour_param_flags())
       if (auto v = state.params.get(std::string(key)))
         out += " --" + std::string(key) + std::to_string(i) + " " + format_shortest(*v);
     // a state without edges has no --ni token (§6.2, §6.3)
@@ -50,7 +48,7 @@ std::string write_fsm(const Pfsm& fsm) {
       const std::string ij = edge_suffix(i, static_cast<int>(sj));
       out += " --n" + ij + " " + std::to_string(skip_self(i, edge.target, static_cast<int>(fsm.states.size())));
       out += " --c" + ij + " " + std::to_string(edge.condition);
-      for (auto key : kEdgeKeys)
+      for (auto key : condition_param_flags())
         if (auto v = edge.params.get(std::string(key))) out += " --" + std::string(key) + ij + " " + format_shortest(*v);
     }
   }
@@ -64,7 +62,7 @@ std::string write_fsm_named(const Pfsm& fsm) {
     const PfsmState& state = fsm.states[si];
     const ModuleSpec* behaviour = find_behaviour(state.behaviour);
     out += " --s" + std::to_string(i) + " " + module_word(behaviour, state.behaviour);
-    for (auto key : kBehaviourKeys)
+    for (auto key : behaviour_param_flags())
       if (auto v = state.params.get(std::string(key)))
         out += " --" + named_flag(behaviour, key) + std::to_string(i) + " " + format_shortest(*v);
     if (state.edges.empty()) continue;
@@ -76,7 +74,7 @@ std::string write_fsm_named(const Pfsm& fsm) {
       // absolute target, as in the paper's Fig. 2
       out += " --n" + ij + " " + std::to_string(edge.target);
       out += " --c" + ij + " " + module_word(condition, edge.condition);
-      for (auto key : kEdgeKeys)
+      for (auto key : condition_param_flags())
         if (auto v = edge.params.get(std::string(key)))
           out += " --" + named_flag(condition, key) + ij + " " + format_shortest(*v);
     }

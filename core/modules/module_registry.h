@@ -1,6 +1,8 @@
 #pragma once
 /// The one static registry of AutoMoDe modules (modules-and-fsm.md §2, §3): ids, labels, names,
-/// parameters and their design-space ranges. Parser, writer, DOT, GUI and design space read it.
+/// parameters with their flags in both dialects, their design-space ranges, the editor's defaults
+/// and the irace names. The FSM reader, writer and validator, the compiled PFSM, DOT, the design
+/// space and the editor iterate it: a module is added here and in its test.
 #include <optional>
 #include <span>
 #include <string_view>
@@ -19,6 +21,8 @@ struct ParameterSpec {
   double min;
   double max;
   std::string_view meaning;
+  double editor_default;   ///< what a new state or edge starts with in the editor (Fig. 2's values)
+  std::string_view irace;  ///< the irace parameter stem (reference grammar): "RWM", "P", "B", "WI"…
 };
 
 /// A behaviour or a condition.
@@ -40,6 +44,13 @@ inline constexpr int kModuleCount = 6;
 
 std::span<const ModuleSpec> behaviours();
 std::span<const ModuleSpec> conditions();
+/// The numeric-dialect flags of every behaviour's (condition's) parameters, each once, in
+/// registry order: {"rwm", "att", "rep"} and {"p", "w"}.
+std::span<const std::string_view> behaviour_param_flags();
+std::span<const std::string_view> condition_param_flags();
+/// The paper-dialect stems the same way: {"tau", "alpha"} and {"beta", "xi", "eta"}.
+std::span<const std::string_view> behaviour_named_flags();
+std::span<const std::string_view> condition_named_flags();
 /// nullptr when id is not a valid AutoMoDe id
 const ModuleSpec* find_behaviour(int id);
 const ModuleSpec* find_condition(int id);

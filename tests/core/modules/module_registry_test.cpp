@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace automode {
 namespace {
@@ -117,6 +119,51 @@ TEST(ModuleRegistry, DesignSpaceLimits) {
   // design-methods.md §10: at most 4 states with at most 4 outgoing edges each
   EXPECT_EQ(kMaxStates, 4);
   EXPECT_EQ(kMaxEdges, 4);
+}
+
+// the lists the reader, writer, validator and design space iterate come from the modules' own
+// parameters (issue 14 item 2: the registry is the only list)
+TEST(ModuleRegistry, TheFlagListsAreTheModulesParameters) {
+  auto list = [](std::span<const std::string_view> flags) { return std::vector<std::string_view>(flags.begin(), flags.end()); };
+  EXPECT_EQ(list(behaviour_param_flags()), (std::vector<std::string_view>{"rwm", "att", "rep"}));
+  EXPECT_EQ(list(condition_param_flags()), (std::vector<std::string_view>{"p", "w"}));
+  EXPECT_EQ(list(behaviour_named_flags()), (std::vector<std::string_view>{"tau", "alpha"}));
+  EXPECT_EQ(list(condition_named_flags()), (std::vector<std::string_view>{"beta", "xi", "eta"}));
+}
+
+TEST(ModuleRegistry, IraceNamesFollowTheReferenceGrammar) {
+  // new_grammar.txt: RWMi, ATTi, REPi; Pixj for the floors and the fixed probability, Bixj/Wixj
+  // for NeighborsCount, BIixj/WIixj for InvertedNeighborsCount
+  EXPECT_EQ(find_behaviour(0)->param("rwm")->irace, "RWM");
+  EXPECT_EQ(find_behaviour(4)->param("att")->irace, "ATT");
+  EXPECT_EQ(find_behaviour(5)->param("rep")->irace, "REP");
+  for (int id : {0, 1, 2, 5}) EXPECT_EQ(find_condition(id)->param("p")->irace, "P") << id;
+  EXPECT_EQ(find_condition(3)->param("p")->irace, "B");
+  EXPECT_EQ(find_condition(3)->param("w")->irace, "W");
+  EXPECT_EQ(find_condition(4)->param("p")->irace, "BI");
+  EXPECT_EQ(find_condition(4)->param("w")->irace, "WI");
+}
+
+TEST(ModuleRegistry, EditorDefaultsAreFig2sValuesOrTheMiddleOfTheRange) {
+  // modules-and-fsm.md §6.1: attraction α = 5, floors β = 1, fixed probability β = 0.25
+  EXPECT_EQ(find_behaviour(4)->param("att")->editor_default, 5);
+  for (int id : {0, 1, 2}) EXPECT_EQ(find_condition(id)->param("p")->editor_default, 1) << id;
+  EXPECT_EQ(find_condition(5)->param("p")->editor_default, 0.25);
+  std::vector<ModuleSpec> all(behaviours().begin(), behaviours().end());
+  all.insert(all.end(), conditions().begin(), conditions().end());
+  for (const ModuleSpec& m : all)
+    for (const ParameterSpec& p : m.params) {
+      EXPECT_GE(p.editor_default, p.min) << m.name << " " << p.flag;
+      EXPECT_LE(p.editor_default, p.max) << m.name << " " << p.flag;
+      if (p.type == ParamType::Integer) {
+        EXPECT_EQ(p.editor_default, std::floor(p.editor_default)) << m.name;
+      }
+      const bool fig2 = (m.name == "attraction") || (m.kind == ModuleKind::Condition && p.flag == "p" && p.named_flag == "beta");
+      if (!fig2) {
+        const double mid = (p.min + p.max) / 2;
+        EXPECT_EQ(p.editor_default, p.type == ParamType::Integer ? std::floor(mid) : mid) << m.name << " " << p.flag;
+      }
+    }
 }
 
 }  // namespace
