@@ -1,5 +1,6 @@
 #include "core/util/number_format.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +46,14 @@ std::optional<long> parse_integral(std::string_view token) {
   double v = *real;
   if (v != std::floor(v) || std::fabs(v) > 1e15) return std::nullopt;
   return static_cast<long>(v);
+}
+
+std::optional<uint64_t> parse_uint64(std::string_view s) {
+  if (s.empty() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
+  uint64_t v = 0;
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (error != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
 }
 
 }  // namespace automode

@@ -62,16 +62,6 @@ std::string format_number(double v) {
   return format_shortest(v);
 }
 
-// digits only, and within 64 bits: stoull threw out_of_range on 20 digits above 2^64 (found by
-// fuzz/runs_csv_fuzzer)
-std::optional<uint64_t> parse_seed(const std::string& s) {
-  if (s.empty() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
-  uint64_t v = 0;
-  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (error != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
 std::optional<int> parse_count(const std::string& s) {
   const auto v = parse_integral(s);
   if (!v || *v < 0 || *v > 1000000000) return std::nullopt;
@@ -162,7 +152,7 @@ Expected<RunsCsv> parse_runs_csv(const std::string& file_text, const std::string
     const auto run_index = parse_count(field(4));
     if (!run_index) return at(source, line_no, "run_index: \"" + field(4) + "\" is not a whole number ≥ 0");
     r.run_index = *run_index;
-    const auto seed = parse_seed(field(5));
+    const auto seed = parse_uint64(field(5));
     if (!seed) return at(source, line_no, "seed: \"" + field(5) + "\" is not an unsigned 64-bit integer");
     r.seed = *seed;
     const auto score = parse_score_or_cost(field(6));

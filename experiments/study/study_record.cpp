@@ -10,16 +10,6 @@ namespace automode {
 
 namespace {
 
-std::optional<uint64_t> parse_seed(const std::string& s) {
-  // digits only, and within 64 bits: stoull threw out_of_range on 20 digits above 2^64 (found by
-  // fuzz/runs_csv_fuzzer)
-  if (s.empty() || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
-  uint64_t v = 0;
-  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (error != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
-}
-
 std::optional<int> parse_positive(const std::string& s, int lo = 1) {
   auto v = parse_integral(s);
   if (!v || *v < lo || *v > 1000000000) return std::nullopt;
@@ -73,7 +63,7 @@ Expected<std::vector<ScheduledRun>> parse_schedule_csv(const std::string& text, 
     auto order = parse_positive(f[0]);
     auto round = parse_positive(f[3], 0);
     auto run_index = parse_positive(f[5]);
-    auto seed = parse_seed(f[6]);
+    auto seed = parse_uint64(f[6]);
     if (!order || !round || !run_index || !seed) return Error{where + "expected integers for order, round, run_index and seed"};
     out.push_back({*order, f[1], f[2], *round, f[4], *run_index, *seed});
   }

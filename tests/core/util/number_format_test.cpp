@@ -137,5 +137,12 @@ TEST(NumberFormat, ParseIntegralRefusesFractionsAndNonNumbers) {
   EXPECT_FALSE(parse_integral("inf"));
 }
 
+TEST(NumberFormat, Uint64TakesDigitsOnlyWithinSixtyFourBits) {
+  EXPECT_EQ(parse_uint64("0"), 0u);
+  EXPECT_EQ(parse_uint64("18446744073709551615"), 18446744073709551615ull);
+  for (const char* bad : {"", "18446744073709551616", "99999999999999999999", "-1", "+1", " 1", "1 ", "1e3", "0x10"})
+    EXPECT_FALSE(parse_uint64(bad)) << bad;
+}
+
 }  // namespace
 }  // namespace automode
