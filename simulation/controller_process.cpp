@@ -170,6 +170,21 @@ Expected<std::vector<unsigned char>> ControllerProcess::call(uint32_t op, const 
   ReadResult got = ReadResult::Closed;
   if (wire::send_all(fd_, &h, sizeof h) && wire::send_all(fd_, payload.data(), payload.size()))
     got = read_all(fd_, &reply, sizeof reply, deadline);
+  // a library that writes to the host's socket (file descriptor 3) garbles the wire: a reply that
+  // is not ours is said at once (issue 14 F10), rather than waited for until the timeout, and
+  // its size is never allocated
+  const bool ours = got != ReadResult::Ok || ((reply.code == static_cast<uint32_t>(wire::Reply::Ok) ||
+                                               reply.code == static_cast<uint32_t>(wire::Reply::Failed)) &&
+                                              reply.size <= wire::kMaxReplyBytes);
+  if (!ours) {
+    dead_ = true;
+    ::kill(-pid_, SIGKILL);
+    std::ostringstream m;
+    m << where << ": " << what << ": the controller host's answer is not the wire protocol (code 0x" << std::hex << reply.code
+      << ", " << std::dec << reply.size << " bytes): does the library write to file descriptor " << wire::kHostFd
+      << "? The controller was stopped";
+    return Error{m.str()};
+  }
   if (got == ReadResult::Ok) {
     buffer_.resize(reply.size);
     got = read_all(fd_, buffer_.data(), buffer_.size(), deadline);

@@ -16,6 +16,8 @@ inline constexpr uint32_t kMagic = 0x414d4348;  // "AMCH"
 inline constexpr uint32_t kProtocol = 1;
 /// the file descriptor on which the host finds its socket
 inline constexpr int kHostFd = 3;
+/// The largest reply the host sends: a step's two speeds for each robot, a name, an error message.
+inline constexpr uint32_t kMaxReplyBytes = 1u << 20;
 
 enum class Op : uint32_t {
   Load = 1,   ///< magic, protocol, robot count, control step, max speed, library path → name

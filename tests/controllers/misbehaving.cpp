@@ -37,6 +37,10 @@ class Misbehaving : public Controller {
       }
       if (const char* file = std::getenv("AUTOMODE_TEST_FORKED_PID_FILE")) std::ofstream(file) << child << "\n";
     }
+#elif MISBEHAVE == 7
+    // writes into the host's socket, as a library that mistakes file descriptor 3 for its own would
+    const unsigned char garbage[16] = {0xde, 0xad, 0xbe, 0xef, 0xff, 0xff, 0xff, 0x7f, 1, 2, 3, 4, 5, 6, 7, 8};
+    if (::write(3, garbage, sizeof garbage) < 0) std::abort();
 #endif
     return {};
   }

@@ -127,6 +127,14 @@ TEST(ControllerProcess, AHangPastTheLimitIsStopped) {
   expect_failure(evaluate_run(aac(), external("controller_hang", 0.3), 42), "took longer than 0.3 s");
 }
 
+// issue 14 F10: garbage on the wire waited for the 15 s timeout and was called "an endless loop?"
+TEST(ControllerProcess, GarbageOnTheWireIsSaidAtOnce) {
+  expect_failure(evaluate_run(aac(), external("controller_garbles_wire", 15), 42),
+                 "the controller host's answer is not the wire protocol (code 0xefbeadde, 2147483647 bytes): does the "
+                 "library write to file descriptor 3?");
+  EXPECT_TRUE(evaluate_run(aac(), external("controller_still"), 42).ok());
+}
+
 // a process that is gone, or a zombie waiting for its reaper
 bool gone(pid_t pid) {
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
