@@ -261,32 +261,38 @@ Expected<DesignResult> DesignJob::run(RunEvaluator& simulator, const std::functi
 
   const auto start = std::chrono::steady_clock::now();
   DesignResult result;
-  if (s.method == "vanilla") {
-    VanillaSettings v;
-    v.budget = s.budget;
-    v.seed = s.seed;
-    if (s.min_survival > 0) v.min_survival = s.min_survival;
-    result = run_vanilla(v, space, instances, counter, &log);
-  } else if (s.method == "chocolate") {
-    ChocolateSettings c;
-    c.budget = s.budget;
-    c.seed = s.seed;
-    if (s.min_survival > 0) c.min_survival = s.min_survival;
-    c.post_selection = s.post_selection;
-    c.elitist = s.elitist;
-    result = run_chocolate(c, space, instances, counter, &log);
-  } else {
-    EvoStickSettings e;
-    e.budget = s.budget;
-    e.seed = s.seed;
-    e.uniform_mutation = s.uniform_mutation;
-    const EvoStickResult r = run_evostick(e, instances, counter, [&](const EvoStickGeneration& g) { log.on_generation(g); });
-    result.best = weights_design(r.best);
-    result.best_mean_cost = -r.best_post_fitness;
-    result.best_instances = e.post_runs;
-    result.runs_used = r.runs_used;
-    result.iterations = r.generations;
-    result.stop_reason = "generations";
+  // a row the ledger cannot write (a full disk) stops the design at once, with every earlier
+  // row on disk to resume from (issue 14 F10: it was reported only by design.json at the end)
+  try {
+    if (s.method == "vanilla") {
+      VanillaSettings v;
+      v.budget = s.budget;
+      v.seed = s.seed;
+      if (s.min_survival > 0) v.min_survival = s.min_survival;
+      result = run_vanilla(v, space, instances, counter, &log);
+    } else if (s.method == "chocolate") {
+      ChocolateSettings c;
+      c.budget = s.budget;
+      c.seed = s.seed;
+      if (s.min_survival > 0) c.min_survival = s.min_survival;
+      c.post_selection = s.post_selection;
+      c.elitist = s.elitist;
+      result = run_chocolate(c, space, instances, counter, &log);
+    } else {
+      EvoStickSettings e;
+      e.budget = s.budget;
+      e.seed = s.seed;
+      e.uniform_mutation = s.uniform_mutation;
+      const EvoStickResult r = run_evostick(e, instances, counter, [&](const EvoStickGeneration& g) { log.on_generation(g); });
+      result.best = weights_design(r.best);
+      result.best_mean_cost = -r.best_post_fitness;
+      result.best_instances = e.post_runs;
+      result.runs_used = r.runs_used;
+      result.iterations = r.generations;
+      result.stop_reason = "generations";
+    }
+  } catch (const LedgerWriteError& e) {
+    return Error{e.what()};
   }
   log_file.reset();
   // the optimiser's own time: everything but waiting for batches of runs

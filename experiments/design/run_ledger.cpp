@@ -7,6 +7,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -103,12 +104,14 @@ Expected<std::unique_ptr<LedgerEvaluator>> LedgerEvaluator::open(const std::stri
     return Error{path + ": cannot truncate the torn last row: " + std::strerror(errno)};
   std::FILE* file = std::fopen(path.c_str(), "ab");
   if (!file) return Error{path + ": cannot write: " + std::strerror(errno)};
-  if (keep_bytes == 0) {
-    std::fprintf(file, "%s\n", kLedgerHeader);
-    std::fflush(file);
+  if (keep_bytes == 0 && (std::fprintf(file, "%s\n", kLedgerHeader) < 0 || std::fflush(file) != 0)) {
+    const std::string reason = std::strerror(errno);
+    std::fclose(file);
+    return Error{path + ": cannot write: " + reason};
   }
-  return std::unique_ptr<LedgerEvaluator>(
-      new LedgerEvaluator(file, inner, design_id, method, version, n_sub, std::move(content)));
+  std::unique_ptr<LedgerEvaluator> ledger(new LedgerEvaluator(file, inner, design_id, method, version, n_sub, std::move(content)));
+  ledger->path_ = path;
+  return ledger;
 }
 
 LedgerEvaluator::LedgerEvaluator(std::FILE* file, RunEvaluator& inner, std::string design_id, std::string method,
@@ -133,6 +136,7 @@ LedgerEvaluator::~LedgerEvaluator() {
 }
 
 void LedgerEvaluator::append(const RunRequest& r, const RunOutcome& o) {
+  if (!write_error_.empty()) return;  // nothing after a failed row: the file stays a prefix
   const std::string cost = std::isinf(o.cost) ? "inf" : format_shortest(o.cost);
   std::string row = std::to_string(++rows_);
   for (const std::string& field :
@@ -143,7 +147,7 @@ void LedgerEvaluator::append(const RunRequest& r, const RunOutcome& o) {
   row.append(",\"").append(r.design).append("\"");
   check_ = ledger_check(check_, row);
   row.append(1, ',').append(check_).append(1, '\n');
-  std::fwrite(row.data(), 1, row.size(), file_);
+  if (std::fwrite(row.data(), 1, row.size(), file_) != row.size()) note_write_error("cannot write row " + std::to_string(rows_));
   if (kill_at_row_ > 0 && rows_ == kill_at_row_) {
     std::fflush(file_);
     ::kill(::getpid(), SIGKILL);  // as kill -9 from outside: no destructor runs, runs in flight are lost
@@ -178,17 +182,25 @@ std::vector<RunOutcome> LedgerEvaluator::run(std::span<const RunRequest> batch, 
     for (size_t t = 0; t < todo.size(); ++t) out[todo_index[t]] = fresh[t];
   }
   runs_ += static_cast<long>(batch.size());
-  std::fflush(file_);
+  if (std::fflush(file_) != 0) note_write_error("cannot write row " + std::to_string(rows_));
+  // thrown here, on the design's thread, not from the callback (which may run on a worker)
+  if (!write_error_.empty()) throw LedgerWriteError(write_error_);
   return out;
 }
 
 void LedgerEvaluator::sync_if_due() {
-  std::fflush(file_);
+  if (std::fflush(file_) != 0) note_write_error("cannot write row " + std::to_string(rows_));
   const auto now = std::chrono::steady_clock::now();
   if (now - last_sync_ > std::chrono::seconds(10)) {
-    ::fsync(::fileno(file_));
+    if (::fsync(::fileno(file_)) != 0) note_write_error("cannot sync row " + std::to_string(rows_));
     last_sync_ = now;
   }
+}
+
+void LedgerEvaluator::note_write_error(const std::string& what) {
+  if (write_error_.empty())
+    write_error_ = path_ + ": " + what + ": " + std::strerror(errno) +
+                   "; the design stopped (the rows before it are on disk: --resume once the disk has room)";
 }
 
 }  // namespace automode

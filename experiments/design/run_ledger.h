@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -16,6 +17,12 @@
 #include "core/util/expected.h"
 
 namespace automode {
+
+/// Thrown out of LedgerEvaluator::run when a row could not be written (a full disk, a file size
+/// limit): the design method unwinds and the design job reports it; earlier rows are on disk.
+struct LedgerWriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Fixed columns of evaluations.csv. `check` chains the rows (tamper evidence, issue 14 F6): each
 /// row's check is ledger_check(the previous row's check, the row before its check); the first row
@@ -79,6 +86,8 @@ class LedgerEvaluator : public RunEvaluator {
                   int n_sub, LedgerContent content);
   void append(const RunRequest& r, const RunOutcome& o);
   void sync_if_due();
+  void note_write_error(const std::string& what);  ///< keeps the first; run() throws it
+
 
   std::FILE* file_;
   RunEvaluator& inner_;
@@ -90,6 +99,8 @@ class LedgerEvaluator : public RunEvaluator {
   long kill_at_row_ = 0;  ///< kKillAtRowVariable: the process kills itself after writing this row
   double simulated_ms_ = 0;
   std::chrono::steady_clock::time_point last_sync_;
+  std::string path_;
+  std::string write_error_;  ///< the first row that could not be written, for LedgerWriteError
 };
 
 }  // namespace automode

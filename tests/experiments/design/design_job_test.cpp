@@ -1,6 +1,9 @@
 #include "experiments/design/design_job.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <fstream>
@@ -93,6 +96,43 @@ TEST(DesignJob, ResumeAfterAKillIsIdenticalToAnUninterruptedRun) {
       EXPECT_EQ(slurp(whole + "/log.jsonl"), slurp(broken + "/log.jsonl")) << method;
     }
   }
+}
+
+// issue 14 F10: a full disk was reported only at the end of a design, by design.json. A file size
+// limit makes the ledger's writes fail as a full disk does (EFBIG instead of ENOSPC).
+TEST(DesignJob, ALedgerRowThatCannotBeWrittenStopsTheDesignAtOnce) {
+  const std::string dir = fresh_dir("full");
+  auto job = DesignJob::create(dir, settings("vanilla", 3000));
+  ASSERT_TRUE(job.ok());
+  testing::FakeEvaluator eval;
+  std::signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG instead of killing us
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  rlimit small = old;
+  small.rlim_cur = 64 * 1024;  // the ledger's rows are ~300 bytes: a few hundred fit
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  auto r = job->run(eval);
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, SIG_DFL);
+  ASSERT_FALSE(r.ok());
+  const std::string& m = r.error().message;
+  EXPECT_EQ(m.rfind(dir + "/evaluations.csv: cannot write row ", 0), 0u) << m;
+  EXPECT_NE(m.find("File too large; the design stopped"), std::string::npos) << m;
+  EXPECT_LT(eval.runs, 3000) << "the design went on after the ledger failed";
+  EXPECT_FALSE(std::filesystem::exists(dir + "/design.json"));
+  // what was written is a prefix: the design resumes from it to the uninterrupted result
+  auto resumed = DesignJob::resume(dir);
+  ASSERT_TRUE(resumed.ok()) << resumed.error().message;
+  testing::FakeEvaluator again;
+  auto done = resumed->run(again);
+  ASSERT_TRUE(done.ok()) << done.error().message;
+  EXPECT_GT(resumed->replayed(), 0);
+  const std::string whole = fresh_dir("full_whole");
+  auto uninterrupted = DesignJob::create(whole, settings("vanilla", 3000));
+  ASSERT_TRUE(uninterrupted.ok());
+  testing::FakeEvaluator third;
+  ASSERT_TRUE(uninterrupted->run(third).ok());
+  EXPECT_EQ(slurp(whole + "/design.json"), slurp(dir + "/design.json"));
 }
 
 TEST(DesignJob, CorruptedLedgerIsAnErrorNamingTheLine) {
