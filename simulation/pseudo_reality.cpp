@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/util/json_document.h"
+#include "core/util/message_text.h"
 #include "core/util/number_format.h"
 #include "core/util/text_file.h"
 
@@ -59,7 +60,7 @@ class Fields {
   /// [min, max] with lo ≤ min ≤ max ≤ hi
   std::pair<double, double> range(std::string_view key, double lo, double hi) const {
     const nlohmann::json& v = get(key);
-    const std::string expected = "expected [min, max] with " + fmt(lo) + " ≤ min ≤ max ≤ " + fmt(hi) + ", got " + v.dump();
+    const std::string expected = "expected [min, max] with " + fmt(lo) + " ≤ min ≤ max ≤ " + fmt(hi) + ", got " + message_excerpt(v.dump());
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) throw FieldError{child(key), expected};
     const double a = v[0].get<double>(), b = v[1].get<double>();
     if (!(lo <= a && a <= b && b <= hi)) throw FieldError{child(key), expected};
@@ -77,7 +78,7 @@ class Fields {
 PseudoRealityProfile read_profile(const nlohmann::json& j) {
   Fields top(j, "", {"format", "name", "description", "wheels", "proximity", "light", "ground", "rab", "initial_condition"});
   const std::string format = top.string("format");
-  if (format != kFormat) throw FieldError{"format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\""};
+  if (format != kFormat) throw FieldError{"format", "expected \"" + std::string(kFormat) + "\", got \"" + message_excerpt(format) + "\""};
   PseudoRealityProfile p;
   p.name = top.string("name");
   p.description = top.string("description");
@@ -89,7 +90,7 @@ PseudoRealityProfile read_profile(const nlohmann::json& j) {
   Fields prox = top.object("proximity", {"rays", "noise", "gain"});
   const std::string rays = prox.string("rays");
   if (rays != "argos-cast" && rays != "labelled")
-    throw FieldError{prox.child("rays"), "expected \"argos-cast\" or \"labelled\", got \"" + rays + "\""};
+    throw FieldError{prox.child("rays"), "expected \"argos-cast\" or \"labelled\", got \"" + message_excerpt(rays) + "\""};
   p.proximity_cast_angles = rays == "argos-cast";
   p.proximity_noise = prox.number("noise", 0, 1);
   std::tie(p.proximity_gain_min, p.proximity_gain_max) = prox.range("gain", 0, 10);

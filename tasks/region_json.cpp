@@ -1,4 +1,5 @@
 #include "tasks/region_json.h"
+#include "core/util/message_text.h"
 
 #include <cmath>
 #include <numbers>
@@ -154,11 +155,11 @@ Region json_region(const nlohmann::json& j, const std::string& path, std::initia
     HalfPlane h;
     h.y = o.number("y");
     const std::string side = o.string("side");
-    if (side != "below" && side != "above") o.fail("side", "expected \"below\" (y < c) or \"above\" (y > c), got \"" + side + "\"");
+    if (side != "below" && side != "above") o.fail("side", "expected \"below\" (y < c) or \"above\" (y > c), got \"" + message_excerpt(side) + "\"");
     h.below = side == "below";
     return h;
   }
-  o.fail("shape", "expected \"circle\", \"rectangle\", \"polygon\" or \"halfplane\", got \"" + shape + "\"");
+  o.fail("shape", "expected \"circle\", \"rectangle\", \"polygon\" or \"halfplane\", got \"" + message_excerpt(shape) + "\"");
 }
 
 Circle json_circle(const nlohmann::json& j, const std::string& path) {

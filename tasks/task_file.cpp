@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/util/json_document.h"
+#include "core/util/message_text.h"
 #include "core/util/number_format.h"
 #include "core/util/text_file.h"
 #include "tasks/objectives/objective_factory.h"
@@ -30,13 +31,13 @@ double luminance_of(const JsonObject& o, std::string_view key) {
   if (s == "gray" || s == "grey") return kLuminanceGray;
   if (s == "black") return kLuminanceBlack;
   if (s == "white") return kLuminanceWhite;
-  o.fail(key, "expected \"gray\", \"black\" or \"white\", got \"" + s + "\"");
+  o.fail(key, "expected \"gray\", \"black\" or \"white\", got \"" + message_excerpt(s) + "\"");
 }
 
 ArenaSpec read_arena(const JsonObject& o) {
   o.allow_only({"shape", "side_m", "wall_thickness_m", "wall_height_m"});
   const std::string shape = o.string("shape");
-  if (shape != "dodecagon") o.fail("shape", "expected \"dodecagon\", got \"" + shape + "\"");
+  if (shape != "dodecagon") o.fail("shape", "expected \"dodecagon\", got \"" + message_excerpt(shape) + "\"");
   ArenaSpec a;
   a.side_m = positive(o, "side_m", o.number("side_m", a.side_m));
   a.wall_thickness_m = positive(o, "wall_thickness_m", o.number("wall_thickness_m", a.wall_thickness_m));
@@ -53,7 +54,7 @@ FloorPatch read_patch(const nlohmann::json& j, const std::string& path) {
   const std::string color = o.string("color");
   if (color == "black") p.color = PatchColor::Black;
   else if (color == "white") p.color = PatchColor::White;
-  else o.fail("color", "expected \"black\" or \"white\", got \"" + color + "\"");
+  else o.fail("color", "expected \"black\" or \"white\", got \"" + message_excerpt(color) + "\"");
   return p;
 }
 
@@ -92,7 +93,7 @@ void read_robots(const JsonObject& o, TaskDefinition& t) {
   JsonObject p = o.object("placement");
   p.allow_only({"kind", "radius_m", "max_tries"});
   const std::string kind = p.string("kind");
-  if (kind != "uniform_disc") p.fail("kind", "expected \"uniform_disc\", got \"" + kind + "\"");
+  if (kind != "uniform_disc") p.fail("kind", "expected \"uniform_disc\", got \"" + message_excerpt(kind) + "\"");
   t.placement.radius_m = positive(p, "radius_m", p.number("radius_m", t.placement.radius_m));
   t.placement.max_tries = p.integer("max_tries", t.placement.max_tries);
   if (t.placement.max_tries < 1) p.fail("max_tries", "expected an integer ≥ 1");
@@ -124,7 +125,7 @@ TaskDefinition read_task(const nlohmann::json& j) {
   for (std::string_view key : {"format", "id", "name", "duration_s", "tick_s", "arena", "floor_base", "robots", "objective"})
     o.required(key);
   const std::string format = o.string("format");
-  if (format != kTaskFormat) o.fail("format", "expected \"" + std::string(kTaskFormat) + "\", got \"" + format + "\"");
+  if (format != kTaskFormat) o.fail("format", "expected \"" + std::string(kTaskFormat) + "\", got \"" + message_excerpt(format) + "\"");
   TaskDefinition t;
   t.id = o.string("id");
   if (t.id.empty() || t.id.find_first_of(" \t\r\n/\\") != std::string::npos)
@@ -147,7 +148,7 @@ TaskDefinition read_task(const nlohmann::json& j) {
   t.objective = make_objective(o.object("objective"), t.arena.side_m);
   t.conformance = o.string("conformance", "paper-4.1.1");
   if (t.conformance != "paper-4.1.1" && t.conformance != "legacy")
-    o.fail("conformance", "expected \"paper-4.1.1\" or \"legacy\", got \"" + t.conformance + "\"");
+    o.fail("conformance", "expected \"paper-4.1.1\" or \"legacy\", got \"" + message_excerpt(t.conformance) + "\"");
   return t;
 }
 

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "core/util/json_document.h"
+#include "core/util/message_text.h"
 #include "core/util/number_format.h"
 #include "tasks/region_json.h"
 
@@ -26,7 +27,7 @@ TrackingMetadata read_metadata(const nlohmann::json& j) {
   JsonObject o(j, "");
   o.allow_only({"format", "task", "method", "design", "run_index", "date", "transform"});
   const std::string format = o.string("format");
-  if (format != kFormat) o.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + format + "\"");
+  if (format != kFormat) o.fail("format", "expected \"" + std::string(kFormat) + "\", got \"" + message_excerpt(format) + "\"");
   TrackingMetadata m;
   m.task = o.string("task");
   if (m.task.empty()) o.fail("task", "expected a task id");
@@ -35,7 +36,7 @@ TrackingMetadata read_metadata(const nlohmann::json& j) {
   m.run_index = o.integer("run_index");
   if (m.run_index < 0) o.fail("run_index", "expected an integer ≥ 0, got " + std::to_string(m.run_index));
   m.date = o.string("date");
-  if (!iso_date(m.date)) o.fail("date", "expected an ISO 8601 date YYYY-MM-DD, got \"" + m.date + "\"");
+  if (!iso_date(m.date)) o.fail("date", "expected an ISO 8601 date YYYY-MM-DD, got \"" + message_excerpt(m.date) + "\"");
   if (o.has("transform")) {
     JsonObject t = o.object("transform");
     t.allow_only({"scale", "rotation", "tx", "ty"});

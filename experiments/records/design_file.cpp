@@ -11,6 +11,7 @@
 #include "core/fsm/fsm_reader.h"
 #include "core/fsm/fsm_writer.h"
 #include "core/util/json_document.h"
+#include "core/util/message_text.h"
 #include "core/util/number_format.h"
 #include "experiments/records/fsm_file.h"
 #include "experiments/records/session_record.h"
@@ -105,7 +106,7 @@ Expected<DesignFile> parse_design_file(const std::string& content, const std::st
       }
       return Error{path + ": best: expected \"fsm\" or \"weights\""};
     }
-    return Error{path + ": format: expected \"" + std::string(kFsmFileFormat) + "\" or \"" + kDesignFormat + "\", got \"" + format + "\""};
+    return Error{path + ": format: expected \"" + std::string(kFsmFileFormat) + "\" or \"" + kDesignFormat + "\", got \"" + message_excerpt(format) + "\""};
   }
   DesignFile f;
   f.kind = "text";

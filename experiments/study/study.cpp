@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/util/json_document.h"
+#include "core/util/message_text.h"
 #include "core/util/text_file.h"
 
 namespace automode {
@@ -66,19 +67,19 @@ long long integer_of(const json& j, const std::string& path, long long lo, long 
   const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   long long v = 0;
   if (j.is_number_unsigned()) {
-    if (j.get<uint64_t>() > static_cast<uint64_t>(hi)) fail(path, "expected an integer in " + range + ", got " + j.dump());
+    if (j.get<uint64_t>() > static_cast<uint64_t>(hi)) fail(path, "expected an integer in " + range + ", got " + message_excerpt(j.dump()));
     v = static_cast<long long>(j.get<uint64_t>());
   } else if (j.is_number_integer()) {
     v = j.get<long long>();
   } else if (j.is_number_float()) {
     const double d = j.get<double>();
     if (d != std::floor(d)) fail(path, "expected an integer, got " + j.dump());
-    if (d < static_cast<double>(lo) || d > static_cast<double>(hi)) fail(path, "expected an integer in " + range + ", got " + j.dump());
+    if (d < static_cast<double>(lo) || d > static_cast<double>(hi)) fail(path, "expected an integer in " + range + ", got " + message_excerpt(j.dump()));
     v = static_cast<long long>(d);
   } else {
     fail(path, "expected an integer, got " + type_name(j));
   }
-  if (v < lo || v > hi) fail(path, "expected an integer in " + range + ", got " + j.dump());
+  if (v < lo || v > hi) fail(path, "expected an integer in " + range + ", got " + message_excerpt(j.dump()));
   return v;
 }
 
@@ -124,7 +125,7 @@ class Reader {
     for (const char* key : {"format", "name", "seed", "tasks", "methods"})
       if (!j.contains(key)) fail(key, "missing: a study has format, name, seed, tasks and methods");
     const std::string format = string_of(j["format"], "format");
-    if (format != kStudyFormat) fail("format", "expected \"" + std::string(kStudyFormat) + "\", got \"" + format + "\"");
+    if (format != kStudyFormat) fail("format", "expected \"" + std::string(kStudyFormat) + "\", got \"" + message_excerpt(format) + "\"");
     s_.name = string_of(j["name"], "name");
     if (s_.name.find_first_of("/\\\n\t") != std::string::npos) fail("name", "expected a name without slashes or control characters");
     if (j.contains("description")) s_.description = string_of(j["description"], "description", false);
@@ -233,7 +234,7 @@ class Reader {
       m.kind = string_of(o["kind"], child(path, "kind"));
       const auto& kinds = study_method_kinds();
       if (std::find(kinds.begin(), kinds.end(), m.kind) == kinds.end())
-        fail(child(path, "kind"), "expected one of " + joined(kinds) + ", got \"" + m.kind + "\"");
+        fail(child(path, "kind"), "expected one of " + joined(kinds) + ", got \"" + message_excerpt(m.kind) + "\"");
       if (method_slug(m.name).empty()) fail(child(path, "name"), "expected a name with at least one letter or digit");
       for (const StudyMethod& other : s_.methods) {
         if (other.name == m.name) fail(child(path, "name"), "\"" + m.name + "\" is already the name of " + other.place);
@@ -311,12 +312,12 @@ class Reader {
       const auto& known = study_environments();
       for (size_t i = 0; i < a.environments.size(); ++i)
         if (std::find(known.begin(), known.end(), a.environments[i]) == known.end())
-          fail(index("assessment.environments", i), "expected one of " + joined(known) + ", got \"" + a.environments[i] + "\"");
+          fail(index("assessment.environments", i), "expected one of " + joined(known) + ", got \"" + message_excerpt(a.environments[i]) + "\"");
     }
     if (j.contains("order")) {
       a.order = string_of(j["order"], "assessment.order");
       if (a.order != "rounds" && a.order != "shuffled")
-        fail("assessment.order", "expected \"rounds\" (every method once per round) or \"shuffled\", got \"" + a.order + "\"");
+        fail("assessment.order", "expected \"rounds\" (every method once per round) or \"shuffled\", got \"" + message_excerpt(a.order) + "\"");
     }
     if (j.contains("pseudo_reality_profile")) {
       const std::string p = string_of(j["pseudo_reality_profile"], "assessment.pseudo_reality_profile");

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/util/json_document.h"
+#include "core/util/message_text.h"
 #include "core/util/number_format.h"
 #include "tasks/objectives/area_perimeter_coverage.h"
 #include "tasks/objectives/count_in_region.h"
@@ -59,7 +60,7 @@ std::shared_ptr<const ObjectiveDefinition> count_in_region(const JsonObject& o) 
   if (agg == "sum_over_ticks") p.aggregate = CountAggregate::SumOverTicks;
   else if (agg == "final") p.aggregate = CountAggregate::Final;
   else if (agg == "final_fraction") p.aggregate = CountAggregate::FinalFraction;
-  else o.fail("aggregate", "expected \"sum_over_ticks\", \"final\" or \"final_fraction\", got \"" + agg + "\"");
+  else o.fail("aggregate", "expected \"sum_over_ticks\", \"final\" or \"final_fraction\", got \"" + message_excerpt(agg) + "\"");
   p.from_tick = o.integer("from_tick", 1);
   if (p.from_tick < 1) o.fail("from_tick", "expected an integer ≥ 1");
   return std::make_shared<CountInRegion>(std::move(p));
@@ -91,13 +92,13 @@ std::shared_ptr<const ObjectiveDefinition> largest_component_coverage(const Json
   if (clip != "arena") {
     std::optional<double> r;
     if (clip.rfind("disc:", 0) == 0) r = parse_real(std::string_view(clip).substr(5));
-    if (!r || !(*r > 0)) o.fail("clip", "expected \"arena\" or \"disc:R\" with R > 0, got \"" + clip + "\"");
+    if (!r || !(*r > 0)) o.fail("clip", "expected \"arena\" or \"disc:R\" with R > 0, got \"" + message_excerpt(clip) + "\"");
     p.clip_disc_radius = *r;
   }
   const std::string tie = o.string("tie_break", "largest_area");
   if (tie == "largest_area") p.tie_break = ComponentTieBreak::LargestArea;
   else if (tie == "first") p.tie_break = ComponentTieBreak::First;
-  else o.fail("tie_break", "expected \"largest_area\" or \"first\", got \"" + tie + "\"");
+  else o.fail("tie_break", "expected \"largest_area\" or \"first\", got \"" + message_excerpt(tie) + "\"");
   return std::make_shared<LargestComponentCoverage>(p);
 }
 
@@ -121,7 +122,7 @@ std::shared_ptr<const ObjectiveDefinition> mean_distance(const JsonObject& o, do
   if (q.rfind("montecarlo", 0) == 0)
     o.fail("quadrature", "\"" + q + "\" is not supported: Monte-Carlo quadrature needs the run's MEASURE stream, "
                          "which ObjectiveDefinition::start does not receive; use \"grid\"");
-  if (q != "grid") o.fail("quadrature", "expected \"grid\", got \"" + q + "\"");
+  if (q != "grid") o.fail("quadrature", "expected \"grid\", got \"" + message_excerpt(q) + "\"");
   auto def = std::make_shared<MeanDistanceToAllowedRobot>(std::move(p));
   if (def->points().size() == 0) o.fail("domain", "expected a domain containing grid points inside the arena");
   return def;
@@ -164,7 +165,7 @@ ObjectiveSpec make_objective(const JsonObject& o, double arena_side) {
   const std::string dir = o.string("direction");
   if (dir == "max") spec.direction = Direction::Max;
   else if (dir == "min") spec.direction = Direction::Min;
-  else o.fail("direction", "expected \"max\" or \"min\", got \"" + dir + "\"");
+  else o.fail("direction", "expected \"max\" or \"min\", got \"" + message_excerpt(dir) + "\"");
   const std::string& m = spec.measure;
   if (m == "count_in_region") spec.definition = count_in_region(o);
   else if (m == "max_region_fraction") spec.definition = max_region_fraction(o);
@@ -172,7 +173,7 @@ ObjectiveSpec make_objective(const JsonObject& o, double arena_side) {
   else if (m == "largest_component_coverage") spec.definition = largest_component_coverage(o, arena_side);
   else if (m == "mean_distance_to_allowed_robot") spec.definition = mean_distance(o, arena_side);
   else if (m == "area_perimeter_coverage") spec.definition = area_perimeter(o, arena_side);
-  else o.fail("measure", "expected one of " + measure_list() + ", got \"" + m + "\"");
+  else o.fail("measure", "expected one of " + measure_list() + ", got \"" + message_excerpt(m) + "\"");
   return spec;
 }
 

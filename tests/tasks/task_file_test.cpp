@@ -107,6 +107,14 @@ TEST(TaskFile, MissingRequiredFieldIsNamed) {
             std::string::npos);
 }
 
+// issue 14 F9: a user's string came back whole in the message, control characters and all
+TEST(TaskFile, AStringValueInAMessageIsPrintableAndShort) {
+  const std::string e = error_of(sca_with("\"floor_base\": \"gray\"", "\"floor_base\": \"gr\\u0007ay" + std::string(10000000, 'x') + "\""));
+  EXPECT_EQ(e.rfind("bad.json: floor_base: expected \"gray\", \"black\" or \"white\", got \"gr\\x07ay", 0), 0u) << e.substr(0, 200);
+  EXPECT_LT(e.size(), 300u);
+  EXPECT_NE(e.find("bytes)"), std::string::npos) << e;
+}
+
 TEST(TaskFile, UnknownFieldIsNamed) {
   EXPECT_NE(error_of(sca_with("\"floor_base\": \"gray\",", "\"floor_base\": \"gray\", \"floor_color\": 1,"))
                 .find("bad.json: floor_color: unknown field"),
