@@ -56,7 +56,7 @@ Expected<std::string> canonical_design_text(const std::string& text) {
     for (std::string token; in >> token;) {
       auto v = parse_real(token);
       if (!v || *v < -kEvoWeightLimit || *v > kEvoWeightLimit)
-        return Error{"weight " + std::to_string(count + 1) + " '" + token + "': expected a number in [-5, 5]"};
+        return Error{"weight " + std::to_string(count + 1) + " '" + message_excerpt(token) + "': expected a number in [-5, 5]"};
       if (count >= kEvoWeights) return Error{"expected 50 weights, got more"};
       w[count++] = *v;
     }

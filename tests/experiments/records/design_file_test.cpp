@@ -112,5 +112,13 @@ TEST(DesignFile, BadInputNamesThePath) {
   EXPECT_EQ(f.error().message.rfind(wrong + ": format: expected", 0), 0u);
 }
 
+// issue 14 F9: a weight token came back whole, control characters and all
+TEST(DesignFile, AWeightTokenInAMessageIsPrintableAndShort) {
+  auto bad = canonical_design_text("weights: 0.5 \x01" + std::string(1000000, '7'));
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().message.rfind("weight 2 '\\x01777", 0), 0u) << bad.error().message.substr(0, 100);
+  EXPECT_LT(bad.error().message.size(), 200u);
+}
+
 }  // namespace
 }  // namespace automode
