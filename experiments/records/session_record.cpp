@@ -15,6 +15,7 @@
 
 #include "core/util/json_document.h"
 #include "core/util/text_file.h"
+#include "core/util/utc_time.h"
 #include "core/version.h"
 #include "tasks/task_catalog.h"
 
@@ -180,15 +181,6 @@ Expected<ParsedRecord> parse_record(const std::string& path) {
 }
 
 }  // namespace
-
-std::string iso8601_utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return buf;
-}
 
 SessionRecord::SessionRecord(int fd, std::string path, Clock clock)
     : fd_(fd), path_(std::move(path)), clock_(clock ? std::move(clock) : Clock(steady_seconds)), origin_(clock_()) {}

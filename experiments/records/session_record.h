@@ -110,7 +110,4 @@ class SessionRecord {
   bool submitted_ = false;
 };
 
-/// The current time as ISO-8601 UTC, e.g. 2024-05-01T12:00:00Z.
-std::string iso8601_utc_now();
-
 }  // namespace automode

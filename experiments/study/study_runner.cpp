@@ -22,6 +22,7 @@
 #include "core/util/json_document.h"
 #include "core/util/parallel_for.h"
 #include "core/util/text_file.h"
+#include "core/util/utc_time.h"
 #include "core/version.h"
 #include "simulation/design.h"
 #include "simulation/evaluation.h"
@@ -36,15 +37,6 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // DIR/log.jsonl: one JSON object per phase event, flushed at once
 class StudyLog {
  public:
@@ -55,7 +47,7 @@ class StudyLog {
   bool ok() const { return file_ != nullptr; }
   void event(json j) {
     if (!file_) return;
-    j["time"] = now_utc();
+    j["time"] = iso8601_utc_now();
     const std::string line = j.dump() + "\n";
     std::fwrite(line.data(), 1, line.size(), file_);
     std::fflush(file_);
