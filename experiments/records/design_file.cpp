@@ -1,8 +1,6 @@
 #include "experiments/records/design_file.h"
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -13,6 +11,7 @@
 #include "core/util/json_document.h"
 #include "core/util/message_text.h"
 #include "core/util/number_format.h"
+#include "core/util/text_file.h"
 #include "experiments/records/fsm_file.h"
 #include "experiments/records/session_record.h"
 
@@ -116,10 +115,9 @@ Expected<DesignFile> parse_design_file(const std::string& content, const std::st
 Expected<DesignFile> load_design_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return Error{path + ": missing design file"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path + ": cannot read the design file"};
-  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse_design_file(content, path);
+  auto content = read_text_file(path, path + ": cannot read the design file");
+  if (!content) return content.error();
+  return parse_design_file(*content, path);
 }
 
 }  // namespace automode

@@ -1,7 +1,6 @@
 #include "experiments/study/study_runner.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -319,62 +318,58 @@ class Runner {
     // runs finish in any order; rows are written strictly in schedule order, so the file is the
     // same whatever the threads, and a kill leaves a prefix of the schedule to resume from
     std::vector<std::optional<Expected<EvaluationResult>>> results(pending.size());
-    std::atomic<bool> stop{false};
     std::mutex mutex;
     size_t written = 0;
     std::optional<Error> failure;
     parallel_for(pending.size(), o_.jobs, [&](size_t k) {
-      if (stop || cancelled()) return false;
-      {
-        const ScheduledRun& r = *pending[k];
-        const Design& d = designs.at({r.method, r.task});
-        const World& w = *worlds_.at(r.task);
-        auto res = r.environment == "pseudo-reality" ? evaluate_pseudo_reality(w, d, r.seed, s_.profile) : evaluate_run(w, d, r.seed);
-        std::lock_guard<std::mutex> lock(mutex);
-        results[k] = std::move(res);
-        while (!failure && written < pending.size() && results[written]) {
-          const ScheduledRun& p = *pending[written];
-          const Expected<EvaluationResult>& x = *results[written];
-          const bool controller_failed = !x && designs.at({p.method, p.task}).kind == Design::Kind::External;
-          if (!x && !controller_failed) {
-            failure = Error{"run " + std::to_string(p.order) + " (" + p.method + " on " + p.task + ", " + p.environment + "): " + x.error().message};
-            break;
-          }
-          RunRecord rec;
-          rec.order = p.order;
-          rec.task = p.task;
-          rec.environment = p.environment;
-          rec.method = p.method;
-          rec.run_index = p.run_index;
-          rec.seed = p.seed;
-          if (controller_failed) {
-            // a U-Human controller that crashes, hangs or gives a bad speed fails its run, not the
-            // study: a major failure (ranked last), its message in the log
-            rec.score = 0;
-            rec.flags = {"major_failure", "controller_failure"};
-            log.event({{"event", "controller_failure"}, {"order", p.order}, {"method", p.method}, {"task", p.task},
-                       {"seed", p.seed}, {"message", x.error().message}});
-          } else {
-            rec.score = x->score;
-            rec.flags = x->flags;
-          }
-          rec.cost = run_cost(rec.score, w_of(p.task).task.objective.direction, rec.flags);
-          rec.design_hash = rows.at({p.method, p.task}).design_hash;
-          rec.version = kAutomodeVersion;
-          auto a = (*writer)->append(rec);
-          if (!a) {
-            failure = a.error();
-            break;
-          }
-          results[written].reset();
-          ++written;
-          ++summary_.runs_recorded;
-          report({"assessment", summary_.runs_before + summary_.runs_recorded, summary_.runs_total,
-                  p.method + " on " + p.task + " (" + p.environment + "), run " + std::to_string(p.run_index), nullptr});
+      if (cancelled()) return false;
+      const ScheduledRun& r = *pending[k];
+      const Design& d = designs.at({r.method, r.task});
+      const World& w = *worlds_.at(r.task);
+      auto res = r.environment == "pseudo-reality" ? evaluate_pseudo_reality(w, d, r.seed, s_.profile) : evaluate_run(w, d, r.seed);
+      std::lock_guard<std::mutex> lock(mutex);
+      results[k] = std::move(res);
+      while (!failure && written < pending.size() && results[written]) {
+        const ScheduledRun& p = *pending[written];
+        const Expected<EvaluationResult>& x = *results[written];
+        const bool controller_failed = !x && designs.at({p.method, p.task}).kind == Design::Kind::External;
+        if (!x && !controller_failed) {
+          failure = Error{"run " + std::to_string(p.order) + " (" + p.method + " on " + p.task + ", " + p.environment + "): " + x.error().message};
+          break;
         }
-        if (failure) stop = true;
+        RunRecord rec;
+        rec.order = p.order;
+        rec.task = p.task;
+        rec.environment = p.environment;
+        rec.method = p.method;
+        rec.run_index = p.run_index;
+        rec.seed = p.seed;
+        if (controller_failed) {
+          // a U-Human controller that crashes, hangs or gives a bad speed fails its run, not the
+          // study: a major failure (ranked last), its message in the log
+          rec.score = 0;
+          rec.flags = {"major_failure", "controller_failure"};
+          log.event({{"event", "controller_failure"}, {"order", p.order}, {"method", p.method}, {"task", p.task},
+                     {"seed", p.seed}, {"message", x.error().message}});
+        } else {
+          rec.score = x->score;
+          rec.flags = x->flags;
+        }
+        rec.cost = run_cost(rec.score, w_of(p.task).task.objective.direction, rec.flags);
+        rec.design_hash = rows.at({p.method, p.task}).design_hash;
+        rec.version = kAutomodeVersion;
+        auto a = (*writer)->append(rec);
+        if (!a) {
+          failure = a.error();
+          break;
+        }
+        results[written].reset();
+        ++written;
+        ++summary_.runs_recorded;
+        report({"assessment", summary_.runs_before + summary_.runs_recorded, summary_.runs_total,
+                p.method + " on " + p.task + " (" + p.environment + "), run " + std::to_string(p.run_index), nullptr});
       }
-      return true;
+      return !failure;  // a failed run or row stops handing out runs (under the lock)
     });
     summary_.cancelled = cancelled() && written < pending.size();
     log.event({{"event", failure ? "assessment_failed" : "assessment_end"}, {"recorded", summary_.runs_recorded},
